@@ -1,0 +1,11 @@
+# fsdyn_common: the solver-side contract (SolverContext, FieldViolations) and shared math.
+file(GLOB FSDYN_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+if(FSDYN_COMMON_SOURCES)
+  add_library(fsdyn_common STATIC ${FSDYN_COMMON_SOURCES})
+  target_include_directories(fsdyn_common PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fsdyn_common PUBLIC Eigen3::Eigen)
+else()
+  add_library(fsdyn_common INTERFACE)
+  target_include_directories(fsdyn_common INTERFACE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fsdyn_common INTERFACE Eigen3::Eigen)
+endif()
