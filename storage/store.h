@@ -7,8 +7,12 @@
 // arrays of times and values, indexed by (run, channel, t_begin) for time-range reads, and numbered by a
 // per-run sequence number (seq) that result streams resume from.
 //
+// Invariants: a run's chunk seq numbers are assigned at commit, strictly increasing per run and never reused
+// (they survive requeues and new attempts); every committed chunk stays readable until its run is deleted or
+// restarted (begin_results / requeue_run); a caller that waited for a write sees it in every later read.
 // Thread safety: every method may be called from any thread concurrently. Storage knows nothing of gRPC or
-// protobuf: a run's spec and summary are opaque bytes here.
+// protobuf: a run's spec and summary are opaque bytes here. Schema, writer thread and durability:
+// docs/storage.md.
 #pragma once
 
 #include <chrono>
@@ -34,6 +38,7 @@ struct Status {
   bool ok() const { return code == Code::kOk; }
   static Status Ok() { return {}; }
   static Status NotFound(std::string m) { return {Code::kNotFound, std::move(m)}; }
+  static Status AlreadyExists(std::string m) { return {Code::kAlreadyExists, std::move(m)}; }
   static Status FailedPrecondition(std::string m) { return {Code::kFailedPrecondition, std::move(m)}; }
   static Status InvalidArgument(std::string m) { return {Code::kInvalidArgument, std::move(m)}; }
   static Status DataLoss(std::string m) { return {Code::kDataLoss, std::move(m)}; }
@@ -112,9 +117,15 @@ struct RunPage {
 };
 
 struct StoreOptions {
-  int chunk_samples = 8192;                          // samples per channel before a chunk is cut
+  int chunk_samples = 8192;                          // samples per channel before a chunk is cut (64 KiB)
   std::chrono::milliseconds flush_interval{100};     // a partial chunk older than this is committed
   std::chrono::milliseconds busy_timeout{5000};
+  // Result bytes queued for the writer thread above which RunWriter::append_row blocks (backpressure), so a
+  // solver faster than the disk cannot grow memory without bound.
+  int64_t max_queued_bytes = 64 << 20;
+  // Check run by open: kQuick = PRAGMA quick_check (O(size), skips index/table cross-checks; default),
+  // kFull = PRAGMA integrity_check, kNone = none (benchmarks). A failed check refuses the open (DataLoss).
+  enum class OpenCheck { kNone, kQuick, kFull } open_check = OpenCheck::kQuick;
 };
 
 class RunWriter;
@@ -123,12 +134,18 @@ class Store {
  public:
   // Opens (creating if needed) the database at path, applies pending numbered migrations, checks it.
   // ":memory:" is not supported (readers need their own connections); use a temporary file in tests.
+  // On failure returns nullptr and *status says why: InvalidArgument (bad options), FailedPrecondition
+  // (schema newer than this build: "schema version N is newer than the newest this fsdyn knows (M)"),
+  // DataLoss (integrity check failed), Internal (cannot open, migration failed; the message names the file).
   static std::unique_ptr<Store> open(const std::string& path, const StoreOptions& options, Status* status);
   virtual ~Store() = default;
 
   // --- runs ---
   // Inserts `run` (state QUEUED, id and create_time set by the caller). If run.request_id is non-empty and a
-  // run with that request_id exists, nothing is inserted, *existing is set to that run, and Ok is returned.
+  // run with that request_id exists, nothing is inserted, *existing is set to that run, and Ok is returned
+  // (otherwise *existing is reset). The stored state is QUEUED whatever run.state says; create_time 0 means
+  // now. InvalidArgument if id or kind is empty; AlreadyExists if the id is taken by another request.
+  // existing may be null.
   virtual Status insert_run(const RunRecord& run, std::optional<RunRecord>* existing) = 0;
   virtual std::optional<RunRecord> get_run(const std::string& id) = 0;
   virtual RunPage list_runs(const RunQuery& query) = 0;
@@ -139,37 +156,53 @@ class Store {
   // Atomically takes the QUEUED run with the highest priority, oldest first, and marks it RUNNING with
   // start_time = now and attempt + 1. nullopt when the queue is empty.
   virtual std::optional<RunRecord> claim_next_run() = 0;
-  // At start-up: every run left RUNNING or CANCELLING by a previous process is put back to QUEUED (its stored
-  // chunks are kept, a note says so). Returns the ids.
-  virtual std::vector<std::string> requeue_interrupted_runs() = 0;
+  // At start-up: every run left RUNNING by a previous process is put back to QUEUED (its stored chunks are
+  // kept until the next attempt's begin_results, progress is cleared, note = "requeued after restart (was
+  // RUNNING)"). Returns those ids. A run left CANCELLING is not rerun: it becomes CANCELLED (note "cancelled at
+  // restart (was CANCELLING)", error code 1 reason CANCELLED); its ids go to *cancelled when given.
+  virtual std::vector<std::string> requeue_interrupted_runs(std::vector<std::string>* cancelled = nullptr) = 0;
   // Puts one RUNNING run back in the queue (graceful shutdown): its partial results are deleted, it starts
-  // afresh next time.
+  // afresh next time (last_seq is kept: seq numbers are never reused). NotFound if absent; FailedPrecondition
+  // unless RUNNING (a CANCELLING run must be finished as CANCELLED instead).
   virtual Status requeue_run(const std::string& id, const std::string& note) = 0;
-  // QUEUED -> CANCELLED at once; RUNNING -> CANCELLING (the worker then finishes it as CANCELLED);
-  // CANCELLING/CANCELLED -> no-op; SUCCEEDED/FAILED -> FailedPrecondition.
+  // QUEUED -> CANCELLED at once (end_time = now, error code 1 reason CANCELLED); RUNNING -> CANCELLING (the
+  // worker then finishes it as CANCELLED); CANCELLING/CANCELLED -> no-op; SUCCEEDED/FAILED ->
+  // FailedPrecondition; NotFound if absent. *after (may be null) receives the run as it is afterwards.
   virtual Status request_cancel(const std::string& id, RunRecord* after) = 0;
   virtual int64_t queued_count() = 0;
 
   // --- results of one running run ---
-  // Starts writing results of a RUNNING run: declares its channels (replacing any earlier declaration and the
-  // chunks of an earlier attempt) and returns a writer. One writer per run at a time.
-  virtual std::unique_ptr<RunWriter> begin_results(const std::string& id, const std::vector<ChannelRecord>& channels) = 0;
+  // Starts writing results of a RUNNING (or CANCELLING) run: declares its channels (replacing any earlier
+  // declaration and the chunks of an earlier attempt) and returns a writer. Waits for the commit. One writer
+  // per run at a time: a second begin_results retires the first writer (its later samples are dropped), as do
+  // finish_run, requeue_run and delete_run. Returns nullptr and sets *status (when given) on failure:
+  // NotFound, FailedPrecondition (not RUNNING/CANCELLING), InvalidArgument (no channels, empty or duplicate
+  // channel names: the message names channels[i].name).
+  virtual std::unique_ptr<RunWriter> begin_results(const std::string& id, const std::vector<ChannelRecord>& channels,
+                                                   Status* status = nullptr) = 0;
+  // Records the progress of a RUNNING/CANCELLING run (ignored otherwise). Does not wait; updates queued for
+  // the same run are coalesced, the newest wins.
   virtual void update_progress(const std::string& id, const Progress& progress) = 0;
   // Ends the run: state (SUCCEEDED, FAILED or CANCELLED), error, summary, end_time = now. Flushes its writer
-  // first if one is open.
+  // first if one is open (its samples commit before the state change). Allowed from RUNNING and CANCELLING
+  // (a CANCELLING run that completed anyway may end SUCCEEDED); NotFound if absent, FailedPrecondition from
+  // any other state, InvalidArgument if state is not terminal.
   virtual Status finish_run(const std::string& id, RunState state, const RunError& error, const std::string& summary) = 0;
 
   // --- reads ---
   virtual std::vector<ChannelRecord> channels(const std::string& id) = 0;
   // Chunks with seq > after_seq in seq order, at most max_samples samples in total (at least one chunk when
-  // any exists). channel_filter: indexes to include, empty = all.
+  // any exists). channel_filter: indexes to include, empty = all. Unknown run: empty.
   virtual std::vector<Chunk> read_chunks(const std::string& id, int64_t after_seq, const std::vector<int>& channel_filter,
                                          int64_t max_samples) = 0;
-  // All samples of one channel with t0 <= t <= t1, in time order, concatenated from its chunks.
+  // All samples of one channel with t0 <= t <= t1, in time order, concatenated from its chunks. Reads only
+  // the chunks that overlap [t0, t1]. NotFound (unknown run or channel index), InvalidArgument (t0 > t1 or
+  // NaN bound), DataLoss (a stored chunk is malformed).
   virtual Status read_series(const std::string& id, int channel_index, double t0, double t1, std::vector<double>* t,
                              std::vector<double>* v) = 0;
-  // Blocks until the run has a committed chunk with seq > after_seq, the run changes state, or the deadline
-  // passes. Returns the run's last_seq at wake-up.
+  // Blocks until the run has a committed chunk with seq > after_seq, the run changes state (from its state at
+  // the call), or the deadline passes; returns at once if the run is already terminal or has such a chunk.
+  // Returns the run's last_seq at wake-up, -1 if the run does not exist (or was deleted meanwhile).
   virtual int64_t wait_for_change(const std::string& id, int64_t after_seq, std::chrono::steady_clock::time_point deadline) = 0;
 
   // PRAGMA integrity_check result: "ok" when healthy.
@@ -183,10 +216,13 @@ class Store {
 class RunWriter {
  public:
   virtual ~RunWriter() = default;
-  // One sample of every channel at time t (values in channel order).
+  // One sample of every channel at time t (values in channel order). t must not decrease. count should equal
+  // the number of declared channels: extra values are ignored, missing ones are stored as NaN. May block
+  // while the writer thread is behind by more than StoreOptions::max_queued_bytes.
   virtual void append_row(double t, const double* values, int count) = 0;
   // Cuts partial chunks and hands them to the writer thread; if wait, returns once they are committed.
   virtual void flush(bool wait) = 0;
+  // Values appended so far (rows x channels), committed or not.
   virtual int64_t samples_written() const = 0;
 };
 
