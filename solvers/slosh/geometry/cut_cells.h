@@ -36,8 +36,10 @@ struct CutCellGeometry {
   std::vector<double> x_aperture;     // [(nx+1) ny nz], open fraction of each x-face, in [0, 1]
   std::vector<double> y_aperture;     // [nx (ny+1) nz]
   std::vector<double> z_aperture;     // [nx ny (nz+1)]
-  // Optional wall data per cut cell (cell_open strictly between 0 and 1): outward unit normal of the wall
-  // (pointing out of the liquid region, into the solid) and wall area in the cell (m^2). Empty for a box.
+  // Optional wall data per cut cell (cell_open > 0 with a wall inside it or on a closed face): outward unit
+  // normal of the wall (pointing out of the liquid region, into the solid) and wall area in the cell (m^2).
+  // Empty for a box that fills the grid. When present (build_cut_cells in cut_cell_builder.h) both are
+  // indexed like cells, [cell_count], and are zero for cells that touch no wall.
   std::vector<std::array<double, 3>> wall_normal;
   std::vector<double> wall_area;
 };
