@@ -11,7 +11,7 @@ namespace {
 
 // Fraction of the axis-aligned box centred at c with edge lengths h (h[d] = 0 on inactive axes: a face or
 // a 2D section) that lies inside the shape. Recursive halving on the active axes, tangent-plane leaves.
-double inside_fraction(const TankShape& shape, const Vec3& c, const Vec3& h, int depth) {
+double inside_fraction(const TankShape& shape, const Point3& c, const Point3& h, int depth) {
   const double phi = shape.signed_distance(c);
   const double half_diag = 0.5 * std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
   if (phi >= half_diag) return 0.0;
@@ -20,23 +20,23 @@ double inside_fraction(const TankShape& shape, const Vec3& c, const Vec3& h, int
   // boxes on the medial axis of a box tank, where the tangent plane would be wrong.
   bool all_inside = true;
   for (int corner = 0; corner < 8 && all_inside; ++corner) {
-    const Vec3 p{c[0] + ((corner & 1) ? 0.5 : -0.5) * h[0], c[1] + ((corner & 2) ? 0.5 : -0.5) * h[1],
+    const Point3 p{c[0] + ((corner & 1) ? 0.5 : -0.5) * h[0], c[1] + ((corner & 2) ? 0.5 : -0.5) * h[1],
                  c[2] + ((corner & 4) ? 0.5 : -0.5) * h[2]};
     all_inside = shape.signed_distance(p) <= 0;
   }
   if (all_inside) return 1.0;
   if (depth == 0) {
     // Tangent plane phi(c) + grad phi . (x - c) <= 0 in the centred unit box: n_d = g_d h_d, alpha = -phi.
-    const Vec3 g = shape.outward_normal(c);
+    const Point3 g = shape.outward_normal(c);
     return plane_volume(g[0] * h[0], g[1] * h[1], g[2] * h[2], -phi);
   }
-  const Vec3 hh{0.5 * h[0], 0.5 * h[1], 0.5 * h[2]};
+  const Point3 hh{0.5 * h[0], 0.5 * h[1], 0.5 * h[2]};
   double sum = 0;
   int count = 0;
   for (int a = 0; a < (h[0] > 0 ? 2 : 1); ++a)
     for (int b = 0; b < (h[1] > 0 ? 2 : 1); ++b)
       for (int e = 0; e < (h[2] > 0 ? 2 : 1); ++e) {
-        const Vec3 cc{c[0] + (a - 0.5) * hh[0] * (h[0] > 0), c[1] + (b - 0.5) * hh[1] * (h[1] > 0),
+        const Point3 cc{c[0] + (a - 0.5) * hh[0] * (h[0] > 0), c[1] + (b - 0.5) * hh[1] * (h[1] > 0),
                       c[2] + (e - 0.5) * hh[2] * (h[2] > 0)};
         sum += inside_fraction(shape, cc, hh, depth - 1);
         ++count;
@@ -49,7 +49,7 @@ double inside_fraction(const TankShape& shape, const Vec3& c, const Vec3& h, int
 GridBox bounding_grid(const TankShape& shape, int cells_per_length, int pad_cells, bool two_d) {
   assert(cells_per_length > 0 && pad_cells >= 0);
   const double dx = shape.reference_length() / cells_per_length;
-  const Vec3 half = shape.half_extent();
+  const Point3 half = shape.half_extent();
   GridBox box;
   int* n[3] = {&box.nx, &box.ny, &box.nz};
   for (int d = 0; d < 3; ++d) {
@@ -118,14 +118,14 @@ CutCellGeometry build_cut_cells(const TankShape& shape, const GridBox& box, cons
 
   // Wall normal and area of each open cell from the discrete divergence theorem (see header). This covers
   // cut cells and open cells closed on one side by a wall that lies on a grid face.
-  g.wall_normal.assign(box.cell_count(), Vec3{0, 0, 0});
+  g.wall_normal.assign(box.cell_count(), Point3{0, 0, 0});
   g.wall_area.assign(box.cell_count(), 0.0);
   for (int k = 0; k < box.nz; ++k)
     for (int j = 0; j < box.ny; ++j)
       for (int i = 0; i < box.nx; ++i) {
         const std::size_t c = box.cell_index(i, j, k);
         if (g.cell_open[c] <= 0) continue;
-        Vec3 s{-(g.x_aperture[box.x_face_index(i + 1, j, k)] - g.x_aperture[box.x_face_index(i, j, k)]) * dy * dz,
+        Point3 s{-(g.x_aperture[box.x_face_index(i + 1, j, k)] - g.x_aperture[box.x_face_index(i, j, k)]) * dy * dz,
                -(g.y_aperture[box.y_face_index(i, j + 1, k)] - g.y_aperture[box.y_face_index(i, j, k)]) * dx * dz,
                two_d ? 0.0
                      : -(g.z_aperture[box.z_face_index(i, j, k + 1)] - g.z_aperture[box.z_face_index(i, j, k)]) *

@@ -48,7 +48,7 @@ TankShape TankShape::box(double lx, double ly, double lz) {
 
 double TankShape::reference_length() const { return kind_ == TankKind::kBox ? 0.5 * box_[2] : radius_; }
 
-double TankShape::signed_distance(const Vec3& x) const {
+double TankShape::signed_distance(const Point3& x) const {
   switch (kind_) {
     case TankKind::kSphere:
       return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - radius_;
@@ -81,12 +81,12 @@ double TankShape::signed_distance(const Vec3& x) const {
   return 0;
 }
 
-Vec3 TankShape::outward_normal(const Vec3& x) const {
+Point3 TankShape::outward_normal(const Point3& x) const {
   const double h = 1e-7 * std::max({half_extent()[0], half_extent()[1], half_extent()[2]});
-  Vec3 n{};
+  Point3 n{};
   double norm = 0;
   for (int d = 0; d < 3; ++d) {
-    Vec3 p = x, m = x;
+    Point3 p = x, m = x;
     p[d] += h;
     m[d] -= h;
     n[d] = (signed_distance(p) - signed_distance(m)) / (2 * h);
@@ -98,7 +98,7 @@ Vec3 TankShape::outward_normal(const Vec3& x) const {
   return n;
 }
 
-Vec3 TankShape::half_extent() const {
+Point3 TankShape::half_extent() const {
   switch (kind_) {
     case TankKind::kSphere:
       return {radius_, radius_, radius_};
@@ -106,7 +106,7 @@ Vec3 TankShape::half_extent() const {
       return {0.5 * box_[0], 0.5 * box_[1], 0.5 * box_[2]};
     case TankKind::kCylinder: {
       const double half = 0.5 * length_ + (ends_ == CylinderEnds::kHemispherical ? radius_ : 0.0);
-      return axis_ == CylinderAxis::kVertical ? Vec3{radius_, radius_, half} : Vec3{half, radius_, radius_};
+      return axis_ == CylinderAxis::kVertical ? Point3{radius_, radius_, half} : Point3{half, radius_, radius_};
     }
   }
   return {0, 0, 0};

@@ -20,7 +20,7 @@
 
 namespace fsdyn::slosh {
 
-using Vec3 = std::array<double, 3>;
+using Point3 = std::array<double, 3>;
 
 enum class TankKind { kSphere, kCylinder, kBox };
 enum class CylinderAxis { kVertical, kHorizontal };  // axis along z, or along x
@@ -37,16 +37,16 @@ class TankShape {
   double straight_length() const { return length_; }         // cylinder only
   CylinderAxis axis() const { return axis_; }
   CylinderEnds ends() const { return ends_; }
-  const Vec3& box_size() const { return box_; }              // box only
+  const Point3& box_size() const { return box_; }              // box only
   // The length that sensor heights are divided by: R for a sphere or cylinder, Lz/2 for a box.
   double reference_length() const;
 
   // Exact signed distance to the wall (m), negative inside.
-  double signed_distance(const Vec3& x) const;
+  double signed_distance(const Point3& x) const;
   // Outward unit normal of the nearest wall point (central differences of signed_distance).
-  Vec3 outward_normal(const Vec3& x) const;
+  Point3 outward_normal(const Point3& x) const;
   // Half extents of the axis-aligned bounding box (m).
-  Vec3 half_extent() const;
+  Point3 half_extent() const;
 
   // Exact interior volume (m^3) and wall area (m^2).
   double volume() const;
@@ -63,7 +63,7 @@ class TankShape {
   double radius_ = 1, length_ = 0;
   CylinderAxis axis_ = CylinderAxis::kVertical;
   CylinderEnds ends_ = CylinderEnds::kFlat;
-  Vec3 box_{1, 1, 1};
+  Point3 box_{1, 1, 1};
 };
 
 }  // namespace fsdyn::slosh

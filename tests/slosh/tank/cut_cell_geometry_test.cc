@@ -52,7 +52,7 @@ TEST(CutCells, SphereWallAreaAndNormals) {
         for (int i = 0; i < b.nx; ++i) {
           const auto c = b.cell_index(i, j, k);
           if (g.wall_area[c] < 1e-3 * b.dx * b.dx) continue;
-          const Vec3 x{b.origin[0] + (i + 0.5) * b.dx, b.origin[1] + (j + 0.5) * b.dy, b.origin[2] + (k + 0.5) * b.dz};
+          const Point3 x{b.origin[0] + (i + 0.5) * b.dx, b.origin[1] + (j + 0.5) * b.dy, b.origin[2] + (k + 0.5) * b.dz};
           const double n = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
           const double dot = (g.wall_normal[c][0] * x[0] + g.wall_normal[c][1] * x[1] + g.wall_normal[c][2] * x[2]) / n;
           worst = std::max(worst, std::acos(std::min(1.0, dot)));
@@ -122,7 +122,7 @@ TEST(CutCells, BoxAlignedWithGridIsExact) {
   for (double f : gf.cell_open) EXPECT_EQ(f, 1.0);
   // The walls lie on grid faces. A cell on an edge carries one wall vector for its two walls, so the
   // projected areas are what is exact: sum |n_d A| = twice the wall area normal to d (Ly Lz, Lx Lz, Lx Ly).
-  Vec3 projected{0, 0, 0};
+  Point3 projected{0, 0, 0};
   for (std::size_t c = 0; c < g.wall_area.size(); ++c)
     for (int d = 0; d < 3; ++d) projected[d] += std::abs(g.wall_normal[c][d]) * g.wall_area[c];
   EXPECT_NEAR(projected[0], 2 * 0.25, 1e-13);
