@@ -1,0 +1,87 @@
+// SloshParams is everything a sloshing run needs (issue 5; specs/seed-sloshing-cfd.md 1, 7, 8.2): the grid
+// over the container's bounding box and, optionally, its cut-cell geometry; the two fluids; the initial
+// liquid; the walls; the container motion; numerics; outputs. validate() names every violation by the
+// proto field path of fsdyn.v1.SloshSpec (proto/fsdyn/v1/slosh.proto), relative to that message.
+//
+// Conventions: SI units; container frame; the vertical (for fill levels and probes) is y in 2D (nz = 1)
+// and z in 3D. The default gravity (0, -9.81, 0) suits 2D; 3D runs set (0, 0, -9.81).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solvers/common/field_violations.h"
+#include "solvers/slosh/container_motion.h"
+#include "solvers/slosh/geometry/cut_cells.h"
+
+namespace fsdyn::slosh {
+
+struct Fluid {
+  double density = 1000;   // kg/m^3
+  double viscosity = 1e-3; // dynamic, Pa s
+};
+
+// An axis-aligned block of liquid (the broken-dam column).
+struct LiquidBlock {
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+};
+
+struct Fill {
+  enum class Kind { kLevel, kBlocks, kFull };
+  Kind kind = Kind::kLevel;
+  // kLevel: free surface at vertical coordinate `level` plus a standing-wave perturbation
+  // wave_amplitude cos(wave_mode pi (x - x0) / Lx) (spec 7.2 A8).
+  double level = 0;
+  double wave_amplitude = 0;
+  int wave_mode = 1;
+  std::vector<LiquidBlock> blocks;  // kBlocks: union of blocks
+};
+
+// One side of the box: no-slip (with a tangential wall velocity, for the lid-driven cavity) or free-slip.
+struct Wall {
+  bool no_slip = true;
+  Vec3 velocity{0, 0, 0};
+};
+
+struct Probe {
+  std::string name;
+  double x = 0, y = 0;  // horizontal position (y used in 3D only), m
+};
+
+struct SloshParams {
+  GridBox box;                                 // cells, spacing, origin
+  std::optional<CutCellGeometry> geometry;     // curved tanks (issue 6); a box fills the grid when empty
+  Fluid liquid{1000, 1e-3};
+  Fluid gas{1.2, 1.8e-5};
+  double surface_tension = 0;                  // N/m; must be 0 (not implemented, see docs/slosh.md)
+  Fill fill;
+  // Walls in the order x-, x+, y-, y+, z-, z+.
+  std::array<Wall, 6> walls{};
+  MotionSpec motion;
+
+  // Numerics (spec 8.2 item 4).
+  double end_time = 1;          // s
+  double cfl = 0.4;             // advective Courant number (VOF split advection needs <= 0.5)
+  double max_dt = 0.01;         // s
+  double min_dt = 1e-9;         // s; below it the run fails with TIME_STEP_UNDERFLOW
+  double pressure_tolerance = 1e-10;  // max |div u| h / U_ref after the projection
+  int max_pressure_iterations = 200;
+  int64_t max_steps = 2000000;
+  int threads = 0;              // 0: all available
+  double steady_tolerance = 0;  // > 0: stop when max |du/dt| / (U_ref / T_ref) falls below it
+
+  // Outputs.
+  double sample_interval = 0;   // s; 0: every step
+  std::vector<Probe> probes;
+  double field_interval = 0;    // s; 0: no field files
+  std::string field_prefix = "slosh";
+
+  // Appends every violation, with paths relative to SloshSpec.
+  void validate(FieldViolations& out) const;
+
+  // Limits checked by validate() (and by the job adapter's estimate).
+  static constexpr int64_t kMaxCells = 20'000'000;
+};
+
+}  // namespace fsdyn::slosh

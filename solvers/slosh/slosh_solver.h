@@ -1,0 +1,140 @@
+// SloshSolver: incompressible two-phase (liquid/gas) flow in a moving container, computed in the
+// container frame on a staggered Cartesian grid (issue 5; specs/seed-sloshing-cfd.md 1.2 and 8.2).
+//
+// One step (t -> t + dt), in this order:
+//   1. dt from the advective (CFL), body-force, rotation and output-time limits;
+//   2. geometric VOF with PLIC (Youngs normals), direction-split with the conservative Weymouth & Yue
+//      (J. Comput. Phys. 229 (2010) 2853) divergence term: volume is conserved to the projection tolerance;
+//   3. mass-momentum consistent advection on the staggered control volumes (Nangia, Patankar & Bhalla,
+//      J. Comput. Phys. 390 (2019) 548): face density and momentum are transported with the same mass flux
+//      and van Leer-limited upwind interpolation, so density ratios ~1000 stay stable;
+//   4. explicit Euler and Coriolis forces (spec 1.2); gravity, a_c and centrifugal forces enter as the
+//      potential Phi (spec 8.2 item 5) through the balanced-force term Phi grad(rho) at faces, with
+//      p = p_d - rho Phi (the sign that makes -grad p - rho grad Phi = -grad p_d + Phi grad rho; the spec's
+//      "p = p_d + rho Phi" has the opposite sign of its own Phi, see docs/slosh.md);
+//   5. implicit viscosity (backward Euler, div(mu grad u) implicit, the transpose part explicit), solved
+//      per component by Jacobi-preconditioned CG;
+//   6. projection: div(dt/rho_f grad p_d) = div(u*) by MG-preconditioned CG (pressure_solver.h).
+// Every volume, flux and force is weighted by the cut-cell geometry (cell_open, face apertures).
+//
+// Thread safety: one instance per run; uses OpenMP threads (params.threads) inside a step.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solvers/common/solver_context.h"
+#include "solvers/slosh/container_motion.h"
+#include "solvers/slosh/flow_grid.h"
+#include "solvers/slosh/pressure_solver.h"
+#include "solvers/slosh/slosh_params.h"
+
+namespace fsdyn::slosh {
+
+// Integral quantities of the current state (spec 8.2 item 7).
+struct Diagnostics {
+  double liquid_volume = 0;        // m^3
+  double volume_error = 0;         // (V - V0) / V0
+  Vec3 mass_centre{0, 0, 0};       // of the liquid, m
+  // Liquid inertia tensor about its mass centre, kg m^2: xx, yy, zz, xy, xz, yz.
+  std::array<double, 6> inertia{};
+  Vec3 pressure_force{0, 0, 0};    // N, force of the fluids on the container walls
+  Vec3 viscous_force{0, 0, 0};     // N
+  Vec3 pressure_moment{0, 0, 0};   // N m, about the container-frame origin
+  Vec3 viscous_moment{0, 0, 0};
+  double kinetic_energy = 0;       // J, relative to the container, both phases
+  double max_speed = 0;            // m/s, relative
+};
+
+struct StepInfo {
+  double dt = 0;
+  int pressure_iterations = 0;
+  double pressure_residual = 0;
+  int viscous_iterations = 0;
+  double clipped_volume = 0;  // |volume| removed by clipping c to [0, 1] this step, m^3
+};
+
+class SloshSolver {
+ public:
+  // REQUIRES: params.validate() reported nothing.
+  explicit SloshSolver(const SloshParams& params);
+
+  // Advances one step of at most max_dt (also bounded by the stability limits). Returns false when the
+  // state became non-finite or the time step fell below params.min_dt; reason() then says which.
+  bool step(double max_dt);
+  const std::string& failure_reason() const { return failure_reason_; }
+  const std::string& failure_message() const { return failure_message_; }
+
+  // Runs to params.end_time into ctx: channels, samples, fields, summary, progress and stop.
+  SolverOutcome run(SolverContext& ctx);
+
+  double time() const { return t_; }
+  int64_t steps() const { return step_; }
+  const StepInfo& last_step() const { return info_; }
+  const FlowGrid& grid() const { return grid_; }
+  const SloshParams& params() const { return params_; }
+
+  const std::vector<double>& volume_fraction() const { return c_; }
+  const std::vector<double>& velocity(int d) const { return u_[d]; }
+  std::vector<double>& mutable_velocity(int d) { return u_[d]; }
+  // Full pressure p = p_d - rho Phi at cell centres, Pa (gauge; its level is fixed by the solver's p_d).
+  std::vector<double> pressure() const;
+  // Cell-centred relative velocity (average of the two faces), component d.
+  std::vector<double> cell_velocity(int d) const;
+
+  Diagnostics diagnostics() const;
+  // Height of the free surface (vertical coordinate) above the probe's column: bottom + liquid column
+  // depth, by integrating the volume fraction along the vertical. Assumes a single-valued surface.
+  double surface_height(double x, double y) const;
+  // Smallest stable time step at the current state (advective, body-force and rotation limits).
+  double stable_dt() const;
+
+  // Peak memory of a run with these parameters, bytes (estimate, used before the start).
+  static double estimate_memory_bytes(const SloshParams& params);
+
+ private:
+  void initialise_fill();
+  void update_face_properties();
+  void advect_momentum(double dt);
+  void add_body_forces(double dt, const MotionState& ms);
+  int solve_viscosity(double dt);
+  void project(double dt, const MotionState& ms);
+  Vec3 face_centre(int d, int i, int j, int k) const;
+  double cell_density(std::size_t c) const { return c_[c] * params_.liquid.density + (1 - c_[c]) * params_.gas.density; }
+  double cell_viscosity(std::size_t c) const { return c_[c] * params_.liquid.viscosity + (1 - c_[c]) * params_.gas.viscosity; }
+  double velocity_scale() const;
+  void write_fields(SolverContext& ctx, int index, std::vector<std::pair<double, std::string>>& written) const;
+
+  SloshParams params_;
+  FlowGrid grid_;
+  ContainerMotion motion_;
+  PressureSolver pressure_;
+  int vertical_;  // 1 in 2D, 2 in 3D
+  Vec3 phi_ref_;  // reference point of the body potential (domain centre)
+
+  std::vector<double> c_;                  // liquid volume fraction of the open cell volume
+  std::array<std::vector<double>, 3> u_;   // face velocities relative to the container
+  std::vector<double> p_;                  // p_d at cell centres
+  std::array<std::vector<double>, 3> rho_face_;  // face densities of the current step
+  std::vector<double> c_start_;            // c at the start of the step (Weymouth-Yue indicator)
+
+  double t_ = 0;
+  int64_t step_ = 0;
+  double volume0_ = 0;
+  StepInfo info_;
+  std::string failure_reason_, failure_message_;
+};
+
+// VOF advection by one dt: direction-split PLIC fluxes with the Weymouth-Yue divergence correction.
+// sweep_offset rotates the sweep order between steps. Returns the volume removed by clipping (m^3).
+double advect_volume_fraction(const FlowGrid& grid, std::vector<double>& c, const std::array<std::vector<double>, 3>& u,
+                              double dt, int sweep_offset);
+
+// Youngs normal (pointing out of the liquid, un-normalised, cell units) of cell (i, j, k); walls and closed
+// cells mirror the cell's own value (90 degree contact angle, spec 8.1).
+Vec3 youngs_normal(const FlowGrid& grid, const std::vector<double>& c, int i, int j, int k);
+
+}  // namespace fsdyn::slosh

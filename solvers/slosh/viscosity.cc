@@ -1,0 +1,187 @@
+// Implicit viscosity (specs/seed-sloshing-cfd.md 8.2 item 4): for each velocity component d, backward Euler
+//   rho_f V (u - u*) / dt = sum_e [ mu A_e / h_e (u_{P+e} - u_P) ]_{faces} + explicit div(mu (grad u)^T)_d V,
+// on the staggered control volume of the d-face P. Viscosities: cell value on the CV faces normal to d,
+// the average of the 4 cells around the edge on the others; no-slip walls put the wall velocity at the
+// wall (half a cell away), free-slip walls carry no shear. The symmetric positive definite system is
+// solved matrix-free by Jacobi-preconditioned CG (diagonally dominant through rho V / dt).
+#include <algorithm>
+#include <cmath>
+
+#include "solvers/slosh/slosh_solver.h"
+
+namespace fsdyn::slosh {
+
+int SloshSolver::solve_viscosity(double dt) {
+  const int dim = grid_.dim();
+  if (params_.liquid.viscosity <= 0 && params_.gas.viscosity <= 0) return 0;
+  std::vector<double> mu(grid_.cell_count());
+  for (std::size_t q = 0; q < mu.size(); ++q) mu[q] = cell_viscosity(q);
+  auto edge_mu = [&](int d, int e, const int id[3]) {
+    // Cells around the edge above face P in e: (P - e_d, P) x (row idx_e, idx_e + 1).
+    double s = 0;
+    int n = 0;
+    for (int a = -1; a <= 0; ++a)
+      for (int b = 0; b <= 1; ++b) {
+        int c[3] = {id[0], id[1], id[2]};
+        c[d] += a;
+        c[e] += b;
+        if (c[e] < 0 || c[e] >= grid_.n(e)) continue;
+        s += mu[grid_.cell(c[0], c[1], c[2])];
+        ++n;
+      }
+    return n ? s / n : 0.0;
+  };
+  const std::array<std::vector<double>, 3> u_old = u_;
+  int total_iterations = 0;
+  for (int d = 0; d < dim; ++d) {
+    const std::size_t nf = grid_.face_count(d);
+    const int f0 = grid_.fn(d, 0), f1 = grid_.fn(d, 1), f2 = grid_.fn(d, 2);
+    // Conductances of the upper e-face of each CV (G_up[e][P]) and wall terms.
+    std::array<std::vector<double>, 3> gup;
+    std::vector<double> diag(nf, 0.0), rhs(nf, 0.0);
+    for (int e = 0; e < dim; ++e) gup[e].assign(nf, 0.0);
+    const double vol = grid_.cell_volume();
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int k = 0; k < f2; ++k)
+      for (int j = 0; j < f1; ++j)
+        for (int i = 0; i < f0; ++i) {
+          const int id[3] = {i, j, k};
+          const std::size_t P = grid_.face(d, i, j, k);
+          if (id[d] == 0 || id[d] == grid_.n(d)) continue;
+          for (int e = 0; e < dim; ++e) {
+            const double a = vol / (grid_.h(e) * grid_.h(e));
+            if (e == d) {
+              if (id[d] >= grid_.n(d)) continue;
+              const std::size_t q = grid_.cell(i, j, k);
+              gup[e][P] = mu[q] * grid_.open(q) * a;
+            } else {
+              if (id[e] + 1 >= grid_.n(e)) continue;
+              int cl[3] = {i, j, k};
+              cl[d] -= 1;
+              cl[e] += 1;
+              int cr[3] = {i, j, k};
+              cr[e] += 1;
+              const double w = 0.5 * (grid_.aperture(e, grid_.face(e, cl[0], cl[1], cl[2])) +
+                                      grid_.aperture(e, grid_.face(e, cr[0], cr[1], cr[2])));
+              gup[e][P] = edge_mu(d, e, id) * w * a;
+            }
+          }
+        }
+    // Diagonal, right side (mass term, explicit transpose stress, wall velocities).
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int k = 0; k < f2; ++k)
+      for (int j = 0; j < f1; ++j)
+        for (int i = 0; i < f0; ++i) {
+          const int id[3] = {i, j, k};
+          const std::size_t P = grid_.face(d, i, j, k);
+          if (!grid_.active_face(d, P)) continue;
+          const double m = rho_face_[d][P] * grid_.face_volume(d, P) / dt;
+          double dg = m, r = m * u_[d][P];
+          for (int e = 0; e < dim; ++e) {
+            const std::size_t se = grid_.face_stride(d, e);
+            dg += gup[e][P];
+            if (id[e] >= 1) dg += gup[e][P - se];
+            if (e != d) {
+              // Walls normal to e: ghost value 2 u_w - u_P (no slip) at half a cell.
+              int cl[3] = {i, j, k};
+              cl[d] -= 1;
+              const double wmu = 0.5 * (mu[grid_.cell(cl[0], cl[1], cl[2])] + mu[grid_.cell(i, j, k)]);
+              const double a = 2 * vol / (grid_.h(e) * grid_.h(e));
+              if (id[e] == 0 && params_.walls[2 * e].no_slip) {
+                dg += wmu * a;
+                r += wmu * a * params_.walls[2 * e].velocity[d];
+              }
+              if (id[e] == grid_.n(e) - 1 && params_.walls[2 * e + 1].no_slip) {
+                dg += wmu * a;
+                r += wmu * a * params_.walls[2 * e + 1].velocity[d];
+              }
+              // Transpose part d/de (mu du_e/dd) on the upper and lower CV faces normal to e.
+              auto grad_t = [&](int row) {  // row: e-face index of the edge
+                if (row <= 0 || row >= grid_.n(e)) return 0.0;
+                int a0[3] = {i, j, k}, a1[3] = {i, j, k};
+                a0[d] -= 1;
+                a0[e] = row;
+                a1[e] = row;
+                const double du = u_old[e][grid_.face(e, a1[0], a1[1], a1[2])] - u_old[e][grid_.face(e, a0[0], a0[1], a0[2])];
+                int idr[3] = {i, j, k};
+                idr[e] = row - 1;
+                return edge_mu(d, e, idr) * du / grid_.h(d);
+              };
+              r += (grad_t(id[e] + 1) - grad_t(id[e])) * vol / grid_.h(e);
+            } else {
+              // Transpose part d/dd (mu du_d/dd): equal to the normal-stress half already implicit; explicit here.
+              const std::size_t qh = grid_.cell(i, j, k);
+              int cl[3] = {i, j, k};
+              cl[d] -= 1;
+              const std::size_t ql = grid_.cell(cl[0], cl[1], cl[2]);
+              const double gh = mu[qh] * grid_.open(qh) * (u_old[d][P + se] - u_old[d][P]) / grid_.h(d);
+              const double gl = mu[ql] * grid_.open(ql) * (u_old[d][P] - u_old[d][P - se]) / grid_.h(d);
+              r += (gh - gl) * vol / grid_.h(d);
+            }
+          }
+          diag[P] = dg;
+          rhs[P] = r;
+        }
+    auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {
+#pragma omp parallel for collapse(2) schedule(static)
+      for (int k = 0; k < f2; ++k)
+        for (int j = 0; j < f1; ++j)
+          for (int i = 0; i < f0; ++i) {
+            const int id[3] = {i, j, k};
+            const std::size_t P = grid_.face(d, i, j, k);
+            if (!grid_.active_face(d, P)) { y[P] = 0; continue; }
+            double s = diag[P] * x[P];
+            for (int e = 0; e < dim; ++e) {
+              const std::size_t se = grid_.face_stride(d, e);
+              if (id[e] + 1 < grid_.fn(d, e) && grid_.active_face(d, P + se)) s -= gup[e][P] * x[P + se];
+              if (id[e] >= 1 && grid_.active_face(d, P - se)) s -= gup[e][P - se] * x[P - se];
+            }
+            y[P] = s;
+          }
+    };
+    // Jacobi-preconditioned CG from u*.
+    std::vector<double> x = u_[d], r(nf), z(nf), q(nf), aq(nf);
+    apply(x, aq);
+    double rmax = 0, scale = 0;
+    for (std::size_t f = 0; f < nf; ++f) {
+      r[f] = grid_.active_face(d, f) ? rhs[f] - aq[f] : 0.0;
+      rmax = std::max(rmax, std::abs(r[f]));
+      scale = std::max(scale, std::abs(rhs[f]));
+    }
+    const double tol = 1e-12 * std::max(scale, 1e-300);
+    int it = 0;
+    if (rmax > tol) {
+      for (std::size_t f = 0; f < nf; ++f) z[f] = diag[f] > 0 ? r[f] / diag[f] : 0.0;
+      q = z;
+      double rz = 0;
+      for (std::size_t f = 0; f < nf; ++f) rz += r[f] * z[f];
+      for (it = 1; it <= 200; ++it) {
+        apply(q, aq);
+        double qaq = 0;
+        for (std::size_t f = 0; f < nf; ++f) qaq += q[f] * aq[f];
+        if (!(qaq > 0)) break;
+        const double al = rz / qaq;
+        rmax = 0;
+        for (std::size_t f = 0; f < nf; ++f) {
+          x[f] += al * q[f];
+          r[f] -= al * aq[f];
+          rmax = std::max(rmax, std::abs(r[f]));
+        }
+        if (rmax <= tol) break;
+        double rzn = 0;
+        for (std::size_t f = 0; f < nf; ++f) {
+          z[f] = diag[f] > 0 ? r[f] / diag[f] : 0.0;
+          rzn += r[f] * z[f];
+        }
+        const double be = rzn / rz;
+        rz = rzn;
+        for (std::size_t f = 0; f < nf; ++f) q[f] = z[f] + be * q[f];
+      }
+    }
+    total_iterations += it;
+    u_[d] = std::move(x);
+  }
+  return total_iterations;
+}
+
+}  // namespace fsdyn::slosh
