@@ -1,0 +1,13 @@
+# Tests of the flexible rig solver (specs/seed-flexible-rig.md section 6).
+file(GLOB FLEX_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+list(FILTER FLEX_UNIT_TESTS EXCLUDE REGEX "job_test\\.cc$")
+add_executable(flex_tests ${FLEX_UNIT_TESTS})
+target_link_libraries(flex_tests PRIVATE fsdyn_flex GTest::gtest_main)
+gtest_discover_tests(flex_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+if(TARGET fsdyn_jobs)
+  add_executable(flex_job_tests ${CMAKE_CURRENT_SOURCE_DIR}/flex_job_test.cc)
+  target_link_libraries(flex_job_tests PRIVATE fsdyn_jobs fsdyn_examples GTest::gtest_main)
+  target_compile_definitions(flex_job_tests PRIVATE FSDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(flex_job_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()
