@@ -1,0 +1,32 @@
+// fsdyn: the command-line client of fsdynd (docs/cli.md).
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "client/commands.h"
+
+int main(int argc, char** argv) {
+  using namespace fsdyn::client;
+  CLI::App app{"fsdyn: submit, watch and query simulation runs on an fsdynd server"};
+  app.require_subcommand(1);
+  Globals g;
+  app.add_option("--addr", g.addr, "server address host:port (env FSDYN_ADDR, default 127.0.0.1:7450)");
+  app.add_option("--token", g.token, "bearer token (env FSDYN_TOKEN)");
+  int exit_code = kExitOk;
+  add_submit_command(app, g, exit_code);
+  add_runs_commands(app, g, exit_code);
+  add_watch_command(app, g, exit_code);
+  add_history_command(app, g, exit_code);
+  add_examples_command(app, g, exit_code);
+  add_rig_command(app, g, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // Help is success; every other parse problem is a usage error (exit 2), not CLI11's own codes.
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+  return exit_code;
+}
