@@ -1,0 +1,100 @@
+#include "solvers/swim/panel.h"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+namespace fsdyn::swim {
+
+namespace {
+constexpr double kInvTwoPi = 0.5 / std::numbers::pi;
+std::complex<double> to_c(const Vec2& v) { return {v.x(), v.y()}; }
+}  // namespace
+
+PanelSystem::PanelSystem(const PanelBody& body, bool keep_pair_cache) : panels_(body.panels) {
+  const int p = static_cast<int>(panels_.size());
+  a_.resize(p);
+  b_.resize(p);
+  tau_.resize(p);
+  length_.resize(p);
+  normal_.resize(p);
+  control_.resize(p);
+  for (int j = 0; j < p; ++j) {
+    a_[j] = to_c(body.nodes[panels_[j].a]);
+    b_[j] = to_c(body.nodes[panels_[j].b]);
+    length_[j] = std::abs(b_[j] - a_[j]);
+    assert(length_[j] > 0);
+    tau_[j] = (b_[j] - a_[j]) / length_[j];
+    normal_[j] = Vec2(tau_[j].imag(), -tau_[j].real());  // right-hand normal: into the fluid (spec 6.3)
+    const C c = 0.5 * (a_[j] + b_[j]);
+    control_[j] = Vec2(c.real(), c.imag());
+  }
+  anm_.resize(p, p);
+  cpot_.resize(p, p);
+  cached_ = keep_pair_cache;
+  if (cached_) log_ratio_.resize(static_cast<std::size_t>(p) * p);
+  for (int i = 0; i < p; ++i) {
+    const C z = 0.5 * (a_[i] + b_[i]);
+    const C ni(tau_[i].imag(), -tau_[i].real());
+    for (int j = 0; j < p; ++j) {
+      if (i == j) {
+        anm_(i, j) = 0.5;
+        cpot_(i, j) = kInvTwoPi * length_[j] * (std::log(0.5 * length_[j]) - 1.0);
+        if (cached_) log_ratio_[static_cast<std::size_t>(i) * p + j] = C(0, std::numbers::pi);
+        continue;
+      }
+      const C za = z - a_[j], zb = z - b_[j];
+      const C r = std::log(za / zb);
+      const C ct = std::conj(tau_[j]);
+      anm_(i, j) = kInvTwoPi * (ni * ct * r).real();
+      cpot_(i, j) = kInvTwoPi * ((ct * za * r).real() + length_[j] * (std::log(std::abs(zb)) - 1.0));
+      if (cached_) log_ratio_[static_cast<std::size_t>(i) * p + j] = r;
+    }
+  }
+  lu_.compute(anm_);
+}
+
+PanelSystem::Derivative PanelSystem::derivative(const std::vector<Vec2>& dnodes) const {
+  assert(cached_);
+  const int p = size();
+  Derivative d;
+  d.danm.resize(p, p);
+  d.dcpot.resize(p, p);
+  d.dlength.resize(p);
+  d.dnormal.resize(p);
+  d.dcontrol.resize(p);
+  std::vector<C> da(p), db(p), dtau(p), dz(p);
+  for (int j = 0; j < p; ++j) {
+    da[j] = to_c(dnodes[panels_[j].a]);
+    db[j] = to_c(dnodes[panels_[j].b]);
+    d.dlength[j] = (std::conj(tau_[j]) * (db[j] - da[j])).real();
+    dtau[j] = ((db[j] - da[j]) - tau_[j] * d.dlength[j]) / length_[j];
+    d.dnormal[j] = Vec2(dtau[j].imag(), -dtau[j].real());
+    dz[j] = 0.5 * (da[j] + db[j]);
+    d.dcontrol[j] = Vec2(dz[j].real(), dz[j].imag());
+  }
+  for (int i = 0; i < p; ++i) {
+    const C z = 0.5 * (a_[i] + b_[i]);
+    const C ni(tau_[i].imag(), -tau_[i].real());
+    const C dni(dtau[i].imag(), -dtau[i].real());
+    for (int j = 0; j < p; ++j) {
+      if (i == j) {
+        d.danm(i, j) = 0;
+        d.dcpot(i, j) = kInvTwoPi * d.dlength[j] * std::log(0.5 * length_[j]);
+        continue;
+      }
+      const C r = log_ratio_[static_cast<std::size_t>(i) * p + j];
+      const C za = z - a_[j], zb = z - b_[j];
+      const C dza = dz[i] - da[j], dzb = dz[i] - db[j];
+      const C dr = dza / za - dzb / zb;
+      const C ct = std::conj(tau_[j]), dct = std::conj(dtau[j]);
+      d.danm(i, j) = kInvTwoPi * (dni * ct * r + ni * dct * r + ni * ct * dr).real();
+      d.dcpot(i, j) = kInvTwoPi * ((dct * za * r + ct * dza * r + ct * za * dr).real() +
+                                   d.dlength[j] * (std::log(std::abs(zb)) - 1.0) +
+                                   length_[j] * (dzb / zb).real());
+    }
+  }
+  return d;
+}
+
+}  // namespace fsdyn::swim

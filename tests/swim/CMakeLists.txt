@@ -1,0 +1,19 @@
+# Tests of the swim solver (spec ../shared/specs/seed-swimming-beam.md section 11).
+add_executable(swim_unit_tests panel_test.cc lagrangian_test.cc)
+target_link_libraries(swim_unit_tests PRIVATE fsdyn_swim GTest::gtest_main)
+gtest_discover_tests(swim_unit_tests PROPERTIES LABELS unit)
+
+add_executable(swim_validation_tests integrator_test.cc)
+target_link_libraries(swim_validation_tests PRIVATE fsdyn_swim GTest::gtest_main)
+gtest_discover_tests(swim_validation_tests PROPERTIES LABELS validation)
+
+add_executable(swim_long_tests table1_test.cc convergence_test.cc)
+target_link_libraries(swim_long_tests PRIVATE fsdyn_swim GTest::gtest_main)
+gtest_discover_tests(swim_long_tests PROPERTIES LABELS long DISCOVERY_TIMEOUT 60)
+
+if(TARGET fsdyn_jobs)
+  add_executable(swim_job_tests swim_job_test.cc)
+  target_link_libraries(swim_job_tests PRIVATE fsdyn_jobs fsdyn_examples GTest::gtest_main)
+  target_compile_definitions(swim_job_tests PRIVATE FSDYN_SWIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/swim")
+  gtest_discover_tests(swim_job_tests PROPERTIES LABELS unit)
+endif()
