@@ -7,11 +7,10 @@
 #include "solvers/slosh/geometry/plane_cut.h"
 
 namespace fsdyn::slosh {
-namespace {
 
 // Fraction of the axis-aligned box centred at c with edge lengths h (h[d] = 0 on inactive axes: a face or
 // a 2D section) that lies inside the shape. Recursive halving on the active axes, tangent-plane leaves.
-double inside_fraction(const TankShape& shape, const Point3& c, const Point3& h, int depth) {
+double box_inside_fraction(const TankShape& shape, const Point3& c, const Point3& h, int depth) {
   const double phi = shape.signed_distance(c);
   const double half_diag = 0.5 * std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
   if (phi >= half_diag) return 0.0;
@@ -38,13 +37,11 @@ double inside_fraction(const TankShape& shape, const Point3& c, const Point3& h,
       for (int e = 0; e < (h[2] > 0 ? 2 : 1); ++e) {
         const Point3 cc{c[0] + (a - 0.5) * hh[0] * (h[0] > 0), c[1] + (b - 0.5) * hh[1] * (h[1] > 0),
                       c[2] + (e - 0.5) * hh[2] * (h[2] > 0)};
-        sum += inside_fraction(shape, cc, hh, depth - 1);
+        sum += box_inside_fraction(shape, cc, hh, depth - 1);
         ++count;
       }
   return sum / count;
 }
-
-}  // namespace
 
 GridBox bounding_grid(const TankShape& shape, int cells_per_length, int pad_cells, bool two_d) {
   assert(cells_per_length > 0 && pad_cells >= 0);
@@ -82,7 +79,7 @@ CutCellGeometry build_cut_cells(const TankShape& shape, const GridBox& box, cons
   for (int k = 0; k < box.nz; ++k)
     for (int j = 0; j < box.ny; ++j)
       for (int i = 0; i < box.nx; ++i) {
-        double f = inside_fraction(shape, {xc(i), yc(j), zc(k)}, {dx, dy, hz}, depth);
+        double f = box_inside_fraction(shape, {xc(i), yc(j), zc(k)}, {dx, dy, hz}, depth);
         g.cell_open[box.cell_index(i, j, k)] = f < options.min_fraction ? 0.0 : f;
       }
   auto open = [&](int i, int j, int k) {
@@ -99,13 +96,13 @@ CutCellGeometry build_cut_cells(const TankShape& shape, const GridBox& box, cons
       for (int i = 0; i <= box.nx; ++i)
         if (open(i - 1, j, k) > 0 && open(i, j, k) > 0)
           g.x_aperture[box.x_face_index(i, j, k)] =
-              inside_fraction(shape, {box.origin[0] + i * dx, yc(j), zc(k)}, {0, dy, hz}, depth);
+              box_inside_fraction(shape, {box.origin[0] + i * dx, yc(j), zc(k)}, {0, dy, hz}, depth);
   for (int k = 0; k < box.nz; ++k)
     for (int j = 0; j <= box.ny; ++j)
       for (int i = 0; i < box.nx; ++i)
         if (open(i, j - 1, k) > 0 && open(i, j, k) > 0)
           g.y_aperture[box.y_face_index(i, j, k)] =
-              inside_fraction(shape, {xc(i), box.origin[1] + j * dy, zc(k)}, {dx, 0, hz}, depth);
+              box_inside_fraction(shape, {xc(i), box.origin[1] + j * dy, zc(k)}, {dx, 0, hz}, depth);
   for (int k = 0; k <= box.nz; ++k)
     for (int j = 0; j < box.ny; ++j)
       for (int i = 0; i < box.nx; ++i) {
@@ -113,7 +110,7 @@ CutCellGeometry build_cut_cells(const TankShape& shape, const GridBox& box, cons
         if (two_d)
           a = open(i, j, 0);  // the layer's top and bottom: unused in 2D, kept consistent
         else if (open(i, j, k - 1) > 0 && open(i, j, k) > 0)
-          a = inside_fraction(shape, {xc(i), yc(j), box.origin[2] + k * dz}, {dx, dy, 0}, depth);
+          a = box_inside_fraction(shape, {xc(i), yc(j), box.origin[2] + k * dz}, {dx, dy, 0}, depth);
       }
 
   // Wall normal and area of each open cell from the discrete divergence theorem (see header). This covers

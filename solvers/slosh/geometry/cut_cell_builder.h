@@ -40,6 +40,10 @@ GridBox bounding_grid(const TankShape& shape, int cells_per_length, int pad_cell
 
 CutCellGeometry build_cut_cells(const TankShape& shape, const GridBox& box, const CutCellOptions& options = {});
 
+// The fraction of the axis-aligned box centred at `centre` with edge lengths `size` that lies inside the
+// shape, by the method above (size[d] = 0 on an inactive axis: a face, or a 2D section).
+double box_inside_fraction(const TankShape& shape, const Point3& centre, const Point3& size, int depth);
+
 // Sum of cell_open * cell volume (m^3): the discrete container volume.
 double open_volume(const CutCellGeometry& g);
 // Sum of wall_area (m^2).
