@@ -54,25 +54,56 @@ Point3 path_point(const TankShape& shape, double ex, double ey, double t, double
   return {w[0] - delta * nrm[0], w[1] - delta * nrm[1], w[2] - delta * nrm[2]};
 }
 
-// Height z of the first 1/2-crossing of c going up the path at inset delta; NaN if none.
+// Height z of the free surface on the path at inset delta; NaN if the path holds no surface. The first
+// crossing of c = 1/2 going up locates the surface to a cell; the position is then refined as a height
+// function along the path: over a window of +-4 cells about the crossing (liquid below, gas above),
+// the liquid length is the integral of c along the path, s* = s_a + int c ds. For a plane surface normal to
+// the path this is exact for piecewise-linear c; the bare 1/2-crossing errs by up to ~0.09 dx.
 double crossing_height(const TankShape& shape, const FlowSnapshot& s, double psi, double delta) {
   const double ex = -std::cos(psi), ey = -std::sin(psi);
   const double pi = std::numbers::pi;
-  const int n = std::max(200, static_cast<int>(8 * pi * shape.reference_length() / s.geometry->box.dx));
-  // Start a little above the bottom pole, where the path leaves the axis.
-  double t_prev = -pi / 2 + 1e-3, c_prev = interpolate(s, path_point(shape, ex, ey, t_prev, delta));
+  const double dx = s.geometry->box.dx, l = shape.reference_length();
+  const int n = std::max(200, static_cast<int>(8 * pi * l / dx));
+  const double t_bottom = -pi / 2 + 1e-3, t_top = pi / 2 - 1e-3;
+  auto c_at = [&](double t) { return interpolate(s, path_point(shape, ex, ey, t, delta)); };
+  double t_prev = t_bottom, c_prev = c_at(t_prev);
   if (!(c_prev >= 0.5)) return kNaN;
+  double t_cross = kNaN;
   for (int i = 1; i <= n; ++i) {
-    const double t = -pi / 2 + 1e-3 + (pi - 2e-3) * i / n;
-    const double c = interpolate(s, path_point(shape, ex, ey, t, delta));
+    const double t = t_bottom + (t_top - t_bottom) * i / n;
+    const double c = c_at(t);
     if (c < 0.5) {
-      const double f = (c_prev - 0.5) / (c_prev - c);
-      return path_point(shape, ex, ey, t_prev + f * (t - t_prev), delta)[2];
+      t_cross = t_prev + (c_prev - 0.5) / (c_prev - c) * (t - t_prev);
+      break;
     }
     t_prev = t;
     c_prev = c;
   }
-  return kNaN;
+  if (!std::isfinite(t_cross)) return kNaN;
+  // Window in elevation: +-4 cells of arc at the path's local radius of curvature ~ l.
+  const double half = 4 * dx / l;
+  const double ta = std::max(t_bottom, t_cross - half), tb = std::min(t_top, t_cross + half);
+  const int m = 64;
+  std::array<double, 65> arc{};  // cumulative arc length at the sub-interval ends
+  double liquid = 0;
+  Point3 prev = path_point(shape, ex, ey, ta, delta);
+  for (int q = 0; q < m; ++q) {
+    const double t0 = ta + (tb - ta) * q / m, t1 = ta + (tb - ta) * (q + 1) / m;
+    const Point3 next = path_point(shape, ex, ey, t1, delta);
+    const double ds = std::sqrt((next[0] - prev[0]) * (next[0] - prev[0]) + (next[1] - prev[1]) * (next[1] - prev[1]) +
+                                (next[2] - prev[2]) * (next[2] - prev[2]));
+    const double c = c_at(0.5 * (t0 + t1));
+    liquid += (std::isfinite(c) ? c : 0.0) * ds;
+    arc[q + 1] = arc[q] + ds;
+    prev = next;
+  }
+  // Elevation where the arc from ta equals the liquid length (linear within a sub-interval).
+  for (int q = 0; q < m; ++q)
+    if (arc[q + 1] >= liquid) {
+      const double f = arc[q + 1] > arc[q] ? (liquid - arc[q]) / (arc[q + 1] - arc[q]) : 0.0;
+      return path_point(shape, ex, ey, ta + (tb - ta) * (q + f) / m, delta)[2];
+    }
+  return path_point(shape, ex, ey, tb, delta)[2];
 }
 
 double mixture(double c, double liquid, double gas) { return c * liquid + (1 - c) * gas; }

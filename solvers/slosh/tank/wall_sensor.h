@@ -5,7 +5,8 @@
 // Wall height: the sensor path at azimuth psi is the wall curve in the vertical half-plane through the
 // tank axis at azimuth psi (a meridian of a sphere), moved inward by an inset delta. Along it the liquid
 // fraction, interpolated trilinearly from cell centres with open-volume weights (closed cells excluded),
-// is scanned from the bottom; the first crossing of 1/2 is the surface. Heights are read at insets
+// is scanned from the bottom; the first crossing of 1/2 locates the surface, refined as a height function
+// along the path (the integral of c over +-4 cells about the crossing). Heights are read at insets
 // 1.5 dx and 3 dx and extrapolated linearly to the wall (`at_wall`); `inside` is the reading 2 dx inside,
 // which a code with a 90 degree contact angle distorts least (spec section 9 item 14). The analytic
 // reference for `inside` is SteadyParaboloid::wall_height(psi, 1 - 2 dx / R).
