@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "solvers/common/field_violations.h"
 #include "solvers/flex/beam_element.h"
