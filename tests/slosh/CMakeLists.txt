@@ -1,0 +1,23 @@
+# Tests of the sloshing solver (issue 5). Labels: unit (fast checks), validation (fast physics checks
+# against references), long (full-resolution validations, `make validate`).
+function(fsdyn_slosh_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE fsdyn_slosh GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+fsdyn_slosh_test(slosh_unit_test unit plic_test.cc pressure_solver_test.cc motion_test.cc params_test.cc)
+fsdyn_slosh_test(slosh_validation_test validation cavity_test.cc hydrostatic_test.cc sloshing_test.cc dam_break_test.cc)
+target_compile_definitions(slosh_validation_test PRIVATE FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+fsdyn_slosh_test(slosh_long_test long long_test.cc)
+target_compile_definitions(slosh_long_test PRIVATE FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+if(TARGET fsdyn_jobs)
+  fsdyn_slosh_test(slosh_job_test unit job_test.cc)
+  target_link_libraries(slosh_job_test PRIVATE fsdyn_jobs)
+  target_compile_definitions(slosh_job_test PRIVATE FSDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/slosh")
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tank/CMakeLists.txt)
+  add_subdirectory(tank)
+endif()
