@@ -13,7 +13,8 @@ constexpr double kMaxRpm = 6000;
 
 void validate_spin_up(const SpinUpSpec& s, double tank_radius, FieldViolations& out) {
   if (s.kind != SpinUpSpec::Kind::kTable) {
-    if (out.require_positive("final_rpm", s.final_rpm) && s.final_rpm > kMaxRpm)
+    // 0 is allowed: no rotation (hydrostatic rest, test A1).
+    if (out.require_non_negative("final_rpm", s.final_rpm) && s.final_rpm > kMaxRpm)
       out.add("final_rpm", "must be <= " + FieldViolations::format(kMaxRpm) + ", got " + FieldViolations::format(s.final_rpm));
   }
   if (out.require_non_negative("arm", s.arm) && tank_radius > 0 && s.arm > 0 && s.arm < tank_radius)

@@ -28,7 +28,7 @@ namespace fsdyn::slosh {
 struct SpinUpSpec {
   enum class Kind { kCapped, kImpulsive, kRamp, kTable };
   Kind kind = Kind::kCapped;
-  double final_rpm = 60;          // [rpm] Omega_f, (0, 6000]; kTable: unused (the table gives rpm(t))
+  double final_rpm = 60;          // [rpm] Omega_f, [0, 6000] (0: no rotation); kTable: unused (the table gives rpm(t))
   double arm = 0;                 // [m] spin axis to container centre, 0 or >= the tank's radius
   double ramp_start = 0;          // [s] kRamp: t0 >= 0
   double ramp_duration = 1.5;     // [s] kRamp: T_r > 0 (spec 7.4 default 1.5 s)
