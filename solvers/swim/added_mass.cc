@@ -98,7 +98,7 @@ ElementAddedMass element_added_mass(const PanelBody& body, double rho_f, const s
   const MatX y = sys.solve_transposed(sys.cpot().transpose() * lb);
   out.dmm.reserve(dirs.size());
   for (const ShapeDirection& dir : dirs) {
-    const PanelSystem::Derivative dp = sys.derivative(dir.dnodes);
+    const PanelSystem::Derivative dp = sys.derivative(dir.dnodes, dir.panel_motion);
     const MatX db = data_derivative(body, sys, dp, dir, raw, flux_balance);
     MatX d = (dp.dcpot * s).transpose() * lb + (db - dp.danm * s).transpose() * y +
              psi.transpose() * (dp.dlength.asDiagonal() * b + sys.length().asDiagonal() * db);

@@ -145,6 +145,15 @@ std::vector<ShapeDirection> outline_shape_directions(const Chain& chain, const V
         d.dnodes[lo] = -du;
       }
     }
+    // Panels touching the mitre node of joint j deform; the others are fixed (fore) or rotate (aft).
+    d.panel_motion.resize(body.panels.size());
+    const int mitre = (j + 1) * m;  // station index of joint j
+    const auto [mlo, mup] = node_ids(mitre, n_st);
+    for (std::size_t i = 0; i < body.panels.size(); ++i) {
+      const Panel& pn = body.panels[i];
+      if (pn.a == mlo || pn.b == mlo || pn.a == mup || pn.b == mup) d.panel_motion[i] = -1;
+      else d.panel_motion[i] = pn.owner > j ? 1 : 0;
+    }
   }
   return dirs;
 }

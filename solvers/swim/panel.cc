@@ -32,7 +32,12 @@ PanelSystem::PanelSystem(const PanelBody& body, bool keep_pair_cache) : panels_(
   anm_.resize(p, p);
   cpot_.resize(p, p);
   cached_ = keep_pair_cache;
-  if (cached_) log_ratio_.resize(static_cast<std::size_t>(p) * p);
+  if (cached_) {
+    log_ratio_.resize(static_cast<std::size_t>(p) * p);
+    inv_za_.resize(log_ratio_.size());
+    inv_zb_.resize(log_ratio_.size());
+    log_abs_zb_.resize(log_ratio_.size());
+  }
   for (int i = 0; i < p; ++i) {
     const C z = 0.5 * (a_[i] + b_[i]);
     const C ni(tau_[i].imag(), -tau_[i].real());
@@ -44,17 +49,29 @@ PanelSystem::PanelSystem(const PanelBody& body, bool keep_pair_cache) : panels_(
         continue;
       }
       const C za = z - a_[j], zb = z - b_[j];
-      const C r = std::log(za / zb);
+      // R = Log(za / zb) = ln(r1 / r2) + i beta, beta = arg(za conj(zb)) in (-pi, pi) (spec 6.3). Written
+      // out because std::log(complex) is several times slower here.
+      const double na = std::norm(za), nb = std::norm(zb);
+      const double log_nb = std::log(nb);
+      const C w = za * std::conj(zb);
+      const C r(0.5 * (std::log(na) - log_nb), std::atan2(w.imag(), w.real()));
       const C ct = std::conj(tau_[j]);
       anm_(i, j) = kInvTwoPi * (ni * ct * r).real();
-      cpot_(i, j) = kInvTwoPi * ((ct * za * r).real() + length_[j] * (std::log(std::abs(zb)) - 1.0));
-      if (cached_) log_ratio_[static_cast<std::size_t>(i) * p + j] = r;
+      cpot_(i, j) = kInvTwoPi * ((ct * za * r).real() + length_[j] * (0.5 * log_nb - 1.0));
+      if (cached_) {
+        const std::size_t ij = static_cast<std::size_t>(i) * p + j;
+        log_ratio_[ij] = r;
+        inv_za_[ij] = std::conj(za) / na;
+        inv_zb_[ij] = std::conj(zb) / nb;
+        log_abs_zb_[ij] = 0.5 * log_nb;
+      }
     }
   }
   lu_.compute(anm_);
 }
 
-PanelSystem::Derivative PanelSystem::derivative(const std::vector<Vec2>& dnodes) const {
+PanelSystem::Derivative PanelSystem::derivative(const std::vector<Vec2>& dnodes,
+                                                const std::vector<int>& panel_motion) const {
   assert(cached_);
   const int p = size();
   Derivative d;
@@ -73,6 +90,7 @@ PanelSystem::Derivative PanelSystem::derivative(const std::vector<Vec2>& dnodes)
     dz[j] = 0.5 * (da[j] + db[j]);
     d.dcontrol[j] = Vec2(dz[j].real(), dz[j].imag());
   }
+  const bool grouped = !panel_motion.empty();
   for (int i = 0; i < p; ++i) {
     const C z = 0.5 * (a_[i] + b_[i]);
     const C ni(tau_[i].imag(), -tau_[i].real());
@@ -83,15 +101,22 @@ PanelSystem::Derivative PanelSystem::derivative(const std::vector<Vec2>& dnodes)
         d.dcpot(i, j) = kInvTwoPi * d.dlength[j] * std::log(0.5 * length_[j]);
         continue;
       }
-      const C r = log_ratio_[static_cast<std::size_t>(i) * p + j];
-      const C za = z - a_[j], zb = z - b_[j];
+      if (grouped && panel_motion[i] >= 0 && panel_motion[i] == panel_motion[j]) {
+        d.danm(i, j) = 0;
+        d.dcpot(i, j) = 0;
+        continue;
+      }
+      const std::size_t ij = static_cast<std::size_t>(i) * p + j;
+      const C r = log_ratio_[ij];
+      const C za = z - a_[j];
       const C dza = dz[i] - da[j], dzb = dz[i] - db[j];
-      const C dr = dza / za - dzb / zb;
+      const C dzb_over_zb = dzb * inv_zb_[ij];
+      const C dr = dza * inv_za_[ij] - dzb_over_zb;
       const C ct = std::conj(tau_[j]), dct = std::conj(dtau[j]);
       d.danm(i, j) = kInvTwoPi * (dni * ct * r + ni * dct * r + ni * ct * dr).real();
       d.dcpot(i, j) = kInvTwoPi * ((dct * za * r + ct * dza * r + ct * za * dr).real() +
-                                   d.dlength[j] * (std::log(std::abs(zb)) - 1.0) +
-                                   length_[j] * (dzb / zb).real());
+                                   d.dlength[j] * (log_abs_zb_[ij] - 1.0) +
+                                   length_[j] * dzb_over_zb.real());
     }
   }
   return d;

@@ -42,8 +42,11 @@ class PanelSystem {
     VecX dlength;
     std::vector<Vec2> dnormal, dcontrol;
   };
-  // Derivatives along node velocities dnodes. Requires: constructed with keep_pair_cache.
-  Derivative derivative(const std::vector<Vec2>& dnodes) const;
+  // Derivatives along node velocities dnodes. panel_motion (optional, one entry per panel) labels panels
+  // that move together rigidly with the same label >= 0 (-1: deforms); influence coefficients between two
+  // panels of one rigid group are invariant, so their derivative is exactly zero and is skipped.
+  // Requires: constructed with keep_pair_cache.
+  Derivative derivative(const std::vector<Vec2>& dnodes, const std::vector<int>& panel_motion = {}) const;
 
  private:
   using C = std::complex<double>;
@@ -54,7 +57,9 @@ class PanelSystem {
   MatX anm_, cpot_;
   Eigen::PartialPivLU<MatX> lu_;
   bool cached_ = false;
-  std::vector<C> log_ratio_;  // R_ij, row-major i * P + j
+  std::vector<C> log_ratio_;        // R_ij, row-major i * P + j
+  std::vector<C> inv_za_, inv_zb_;  // 1/(c_i - A_j), 1/(c_i - B_j)
+  std::vector<double> log_abs_zb_;  // ln|c_i - B_j|
 };
 
 }  // namespace fsdyn::swim
