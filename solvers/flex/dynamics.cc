@@ -82,6 +82,7 @@ void add_common(const AssembledModel& am, const HookeKinematics& k, const Eigen:
     out.h.tail(n).noalias() += am.stiffness_damping * (am.k * dd);
     out.c_ee += am.stiffness_damping * am.k;
   }
+  out.h.head(3) -= in.rigid_force;
   for (const BodyLoad& ld : in.loads) {
     const FrameMotion& f = am.bodies[ld.body].frame;
     const Mat3X sp = f.translation - skew(ld.offset) * f.rotation;

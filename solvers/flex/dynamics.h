@@ -45,6 +45,7 @@ struct ExtraBody {
 };
 
 struct Inputs {
+  Eigen::Vector3d rigid_force = Eigen::Vector3d::Zero();  // generalized forces on lambda (tau_m on lambda3) [N m]
   std::vector<BodyLoad> loads;
   std::vector<ExtraBody> extra;
 };
