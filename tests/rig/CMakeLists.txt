@@ -19,3 +19,12 @@ gtest_discover_tests(rig_cross_formulation_test PROPERTIES LABELS validation)
 add_executable(rig_dormand_prince_test dormand_prince_test.cc)
 target_link_libraries(rig_dormand_prince_test PRIVATE fsdyn_common GTest::gtest_main)
 gtest_discover_tests(rig_dormand_prince_test PROPERTIES LABELS unit)
+
+# The job adapter (jobs/rig_job.cc) on every example file and on bad specs. tests/rig is configured before
+# jobs/ (top-level CMakeLists.txt), so the test follows the option that builds fsdyn_jobs rather than
+# if(TARGET fsdyn_jobs), which would not see the target yet.
+if(FSDYN_BUILD_JOBS OR FSDYN_BUILD_SERVICE)
+  add_executable(rig_job_test rig_job_test.cc)
+  target_link_libraries(rig_job_test PRIVATE fsdyn_jobs fsdyn_examples GTest::gtest_main)
+  gtest_discover_tests(rig_job_test PROPERTIES LABELS validation)
+endif()
