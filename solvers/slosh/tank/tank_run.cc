@@ -1,0 +1,141 @@
+#include "solvers/slosh/tank/tank_run.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "solvers/slosh/geometry/cut_cell_builder.h"
+#include "solvers/slosh/slosh_solver.h"
+#include "solvers/slosh/tank/initial_state.h"
+#include "solvers/slosh/tank/wall_sensor.h"
+
+namespace fsdyn::slosh {
+
+SloshParams make_tank_params(const TankRunSpec& s) {
+  SloshParams p;
+  p.box = bounding_grid(s.shape, s.cells_per_radius, 1);
+  p.geometry = build_cut_cells(s.shape, p.box, {.max_depth = 3, .min_fraction = s.small_cell_fraction});
+  p.liquid = s.liquid;
+  p.gas = s.gas;
+  p.fill.kind = Fill::Kind::kLevel;
+  p.fill.level = s.shape.fill_height(s.fill_fraction);
+  p.motion = spin_up_motion(s.spin_up, s.end_time);
+  p.end_time = s.end_time;
+  p.cfl = s.cfl;
+  p.threads = s.threads;
+  p.sample_interval = s.sample_interval;
+  return p;
+}
+
+namespace {
+
+// Impulsive spin-up: the liquid at rest in the inertial frame, v = -Omega x r on every open face.
+void set_impulsive_velocity(const TankRunSpec& s, SloshSolver& solver) {
+  const FlowGrid& g = solver.grid();
+  for (int d = 0; d < g.dim(); ++d) {
+    std::vector<double>& u = solver.mutable_velocity(d);
+    for (int k = 0; k < g.fn(d, 2); ++k)
+      for (int j = 0; j < g.fn(d, 1); ++j)
+        for (int i = 0; i < g.fn(d, 0); ++i) {
+          const std::size_t f = g.face(d, i, j, k);
+          if (!g.active_face(d, f)) continue;
+          const int id[3] = {i, j, k};
+          Point3 x;
+          for (int e = 0; e < 3; ++e) x[e] = e == d ? g.xf(e, id[e]) : g.xc(e, id[e]);
+          u[f] = initial_relative_velocity(s.spin_up, x)[d];
+        }
+  }
+}
+
+}  // namespace
+
+SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const SloshParams params = make_tank_params(s);
+  SloshSolver solver(params);
+  if (s.spin_up.kind == SpinUpSpec::Kind::kImpulsive) set_impulsive_velocity(s, solver);
+  const CutCellGeometry& geo = *params.geometry;
+  const ContainerMotion motion(params.motion);
+  const bool sphere = s.shape.kind() == TankKind::kSphere;
+  const double omega_f = final_spin_rate(s.spin_up);
+  const SteadyParaboloid steady = SteadyParaboloid::from_rig(omega_f, s.shape.reference_length(), s.spin_up.arm,
+                                                             std::max(s.spin_up.gravity, 1e-12), s.fill_fraction);
+
+  std::vector<ChannelInfo> ch = {{"spin_rate", "rad/s", "spin rate Omega(t) about the vertical"}};
+  for (const auto& x : s.sensors) {
+    ch.push_back({"h_wall." + x.name, "1", "free-surface height / R at the wall"});
+    ch.push_back({"h_inside." + x.name, "1", "free-surface height / R two cells inside the wall"});
+  }
+  for (const char* n : {"volume_error", "mass_centre_x", "mass_centre_y", "mass_centre_z", "kinetic_energy",
+                        "dissipation_rate", "force_x", "force_y", "force_z", "moment_x", "moment_y", "moment_z",
+                        "paraboloid_deviation_max", "paraboloid_deviation_rms"}) {
+    const std::string name = n;
+    const char* unit = name.starts_with("mass") ? "m" : name.starts_with("kinetic") ? "J" : name.starts_with("dissip") ? "W"
+                     : name.starts_with("force") ? "N" : name.starts_with("moment") ? "N m" : "1";
+    ch.push_back({name, unit, name.starts_with("parab") ? "|z - z_paraboloid| / R at the final spin rate" : "diagnostic"});
+  }
+  ctx.declare_channels(ch);
+
+  double max_volume_error = 0;
+  std::vector<double> last_inside(s.sensors.size(), 0.0);
+  auto record = [&]() {
+    const std::vector<double> p = solver.pressure();
+    FlowSnapshot snap{.geometry = &geo, .liquid_fraction = solver.volume_fraction(), .pressure = p,
+                      .face_velocity = {solver.velocity(0), solver.velocity(1), solver.velocity(2)},
+                      .liquid_density = s.liquid.density, .gas_density = s.gas.density,
+                      .liquid_viscosity = s.liquid.viscosity, .gas_viscosity = s.gas.viscosity};
+    const Diagnostics d = solver.diagnostics();
+    max_volume_error = std::max(max_volume_error, std::abs(d.volume_error));
+    std::vector<double> row = {motion.at(solver.time()).omega[2]};
+    for (std::size_t i = 0; i < s.sensors.size(); ++i) {
+      const WallHeight h = wall_height(s.shape, snap, s.sensors[i].azimuth_rad);
+      row.push_back(h.at_wall);
+      row.push_back(h.inside);
+      last_inside[i] = h.inside;
+    }
+    const WallLoad load = wall_load(s.shape, snap);
+    const SurfaceDeviation dev = sphere ? paraboloid_deviation(s.shape, snap, steady) : SurfaceDeviation{};
+    row.insert(row.end(), {d.volume_error, d.mass_centre[0], d.mass_centre[1], d.mass_centre[2],
+                           relative_kinetic_energy(snap), dissipation_rate(snap), load.force[0], load.force[1],
+                           load.force[2], load.moment[0], load.moment[1], load.moment[2], dev.max, dev.rms});
+    ctx.record(solver.time(), row);
+  };
+
+  record();
+  const double end = s.end_time;
+  double next_sample = s.sample_interval;
+  SolverOutcome out = SolverOutcome::completed(0, 0);
+  while (true) {
+    if (solver.time() >= end * (1 - 1e-12)) { out = SolverOutcome::completed(solver.steps(), solver.time()); break; }
+    if (ctx.stop_requested()) { out = SolverOutcome::stopped(solver.steps(), solver.time()); break; }
+    const double limit = std::max(1e-14, std::min(end - solver.time(), next_sample - solver.time()));
+    if (!solver.step(limit)) {
+      record();
+      if (solver.failure_reason() == "SOLVER_DIVERGED")
+        out = SolverOutcome::diverged(solver.failure_message() + " at step " + std::to_string(solver.steps()) +
+                                          ", t = " + std::to_string(solver.time()) + " s",
+                                      solver.steps(), solver.time());
+      else
+        out = SolverOutcome::failed(solver.failure_reason(), solver.failure_message(), solver.steps(), solver.time());
+      break;
+    }
+    if (solver.time() >= next_sample - 1e-12 * std::max(1.0, end) || solver.time() >= end * (1 - 1e-12)) {
+      record();
+      while (next_sample <= solver.time() + 1e-12 * std::max(1.0, end)) next_sample += s.sample_interval;
+    }
+    ctx.report_progress(solver.time(), std::min(1.0, solver.time() / end), solver.steps());
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  ctx.set_summary({"steps", double(solver.steps()), "", "1"});
+  ctx.set_summary({"cells", double(params.box.cell_count()), "", "1"});
+  ctx.set_summary({"wall_time", wall, "", "s"});
+  ctx.set_summary({"max_volume_error", max_volume_error, "", "1"});
+  for (std::size_t i = 0; i < s.sensors.size(); ++i) {
+    ctx.set_summary({"final_h_inside." + s.sensors[i].name, last_inside[i], "", "1"});
+    if (sphere)
+      ctx.set_summary({"steady_h_inside." + s.sensors[i].name,
+                       steady.wall_height(s.sensors[i].azimuth_rad, 1 - 2.0 / s.cells_per_radius), "", "1"});
+  }
+  return out;
+}
+
+}  // namespace fsdyn::slosh

@@ -1,0 +1,51 @@
+// A sloshing run in a curved tank with the seed's motion and sensors (issue 6): builds the flow solver's
+// parameters (slosh_params.h) from the tank, the spin-up and the fluids, sets the initial state of the
+// spin-up family (initial_state.h), and runs SloshSolver step by step into a SolverContext, recording at
+// every sample the wall heights of the sensors (wall_sensor.h, channels "h_wall.<name>" and
+// "h_inside.<name>", h / R), the spin rate, the liquid volume error, mass centre, relative kinetic energy,
+// dissipation rate, wall force and moment, and the deviation from the steady paraboloid at the final spin
+// rate (sphere tanks only). Spec: specs/seed-sloshing-cfd.md 5, 7.2, 7.4, 8.2 item 7.
+//
+// Outcome: completed at end_time; stopped when ctx.stop_requested() (checked every step); diverged with
+// the step and time when the solver's state became non-finite, after recording the last state.
+// Thread safety: one run per call; the solver uses OpenMP threads inside a step.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "solvers/common/solver_context.h"
+#include "solvers/slosh/geometry/tank_shape.h"
+#include "solvers/slosh/slosh_params.h"
+#include "solvers/slosh/tank/spin_up.h"
+
+namespace fsdyn::slosh {
+
+struct TankSensor {
+  std::string name;        // [a-z0-9_]+
+  double azimuth_rad = 0;  // 0 inboard, pi outboard, pi/2 trailing
+};
+
+struct TankRunSpec {
+  TankShape shape = TankShape::sphere(0.0741);
+  double fill_fraction = 0.5;                 // [-] (0, 1)
+  SpinUpSpec spin_up;
+  Fluid liquid{1260, 1260 * 1.18e-3};         // glycerin (spec 9 item 25): rho 1260, nu 1.18e-3 m^2/s
+  Fluid gas{1.2, 1.8e-5};                     // air
+  int cells_per_radius = 16;                  // [-] grid: cubic cells, R / cells_per_radius
+  // [-] cut cells with a smaller open fraction are closed: tiny cells destabilise the flow solver
+  // (solvers/slosh/REQUESTS.md item 6); 0.01 changes the sphere's volume by < 3e-4 at 8 cells per radius.
+  double small_cell_fraction = 0.01;
+  double end_time = 1;                        // [s]
+  double sample_interval = 0.01;              // [s]
+  double cfl = 0.4;
+  int threads = 0;                            // 0: all available
+  std::vector<TankSensor> sensors;
+};
+
+// The flow solver's parameters for this run (without the impulsive initial velocity, set in run_tank).
+SloshParams make_tank_params(const TankRunSpec& spec);
+
+SolverOutcome run_tank(const TankRunSpec& spec, SolverContext& ctx);
+
+}  // namespace fsdyn::slosh
