@@ -72,6 +72,9 @@ void SloshParams::validate(FieldViolations& v) const {
   if (v.require_non_negative("surface_tension", surface_tension) && surface_tension > 0)
     v.add("surface_tension", "surface tension is not implemented in this solver version; must be 0");
 
+  if (!initial_volume_fraction.empty() && grid_ok && initial_volume_fraction.size() != box.cell_count())
+    v.add("fill", "initial volume fraction has " + std::to_string(initial_volume_fraction.size()) +
+                      " entries, the grid " + std::to_string(box.cell_count()));
   // Fill.
   const int vd = three_d ? 2 : 1;
   const double lo_v = box.origin[vd], hi_v = box.origin[vd] + n[vd] * h[vd];

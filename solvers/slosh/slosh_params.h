@@ -7,6 +7,7 @@
 // and z in 3D. The default gravity (0, -9.81, 0) suits 2D; 3D runs set (0, 0, -9.81).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,11 @@ struct SloshParams {
   // Walls in the order x-, x+, y-, y+, z-, z+.
   std::array<Wall, 6> walls{};
   MotionSpec motion;
+  // Optional initial state (curved tanks, spin-ups; spec 1.8): the liquid fraction of each cell's open
+  // volume (overrides `fill` when non-empty, size = cell count) and the initial relative velocity v0(x)
+  // sampled at face centres (zero when empty).
+  std::vector<double> initial_volume_fraction;
+  std::function<Vec3(const Vec3&)> initial_velocity;
 
   // Numerics (spec 8.2 item 4).
   double end_time = 1;          // s

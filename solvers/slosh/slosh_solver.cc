@@ -38,6 +38,21 @@ SloshSolver::SloshSolver(const SloshParams& params)
     rho_face_[d].assign(grid_.face_count(d), 0.0);
   }
   initialise_fill();
+  if (!params_.initial_volume_fraction.empty())
+    for (std::size_t q = 0; q < c_.size(); ++q)
+      c_[q] = grid_.open(q) > 0 ? std::clamp(params_.initial_volume_fraction[q], 0.0, 1.0) : 0.0;
+  if (params_.initial_velocity)
+    for (int d = 0; d < grid_.dim(); ++d)
+      for (int k = 0; k < grid_.fn(d, 2); ++k)
+        for (int j = 0; j < grid_.fn(d, 1); ++j)
+          for (int i = 0; i < grid_.fn(d, 0); ++i) {
+            const std::size_t f = grid_.face(d, i, j, k);
+            if (grid_.active_face(d, f)) u_[d][f] = params_.initial_velocity(face_centre(d, i, j, k))[d];
+          }
+  reset_volume_reference();
+}
+
+void SloshSolver::reset_volume_reference() {
   double v = 0;
   for (std::size_t q = 0; q < c_.size(); ++q) v += c_[q] * grid_.open(q) * grid_.cell_volume();
   volume0_ = v;
@@ -317,13 +332,17 @@ double SloshSolver::stable_dt() const {
 }
 
 bool SloshSolver::step(double max_dt) {
-  double dt = std::min(max_dt, stable_dt());
+#ifdef _OPENMP
+  if (params_.threads > 0) omp_set_num_threads(params_.threads);
+#endif
+  double dt = stable_dt();
   if (info_.dt > 0) dt = std::min(dt, 1.25 * info_.dt);  // smooth growth of the step
   if (!(dt >= params_.min_dt)) {
     failure_reason_ = "TIME_STEP_UNDERFLOW";
     failure_message_ = "stable time step " + std::to_string(dt) + " s is below min_dt";
     return false;
   }
+  dt = std::min(dt, max_dt);  // a short step requested by the caller (sample times, end time) is fine
   info_ = StepInfo{};
   info_.dt = dt;
   const MotionState ms_half = motion_.at(t_ + 0.5 * dt), ms_new = motion_.at(t_ + dt);

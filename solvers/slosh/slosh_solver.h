@@ -78,6 +78,10 @@ class SloshSolver {
   const SloshParams& params() const { return params_; }
 
   const std::vector<double>& volume_fraction() const { return c_; }
+  // For initial states set from outside (curved tanks); call reset_volume_reference() afterwards.
+  std::vector<double>& mutable_volume_fraction() { return c_; }
+  // Takes the current liquid volume as V0 of the volume-error diagnostics.
+  void reset_volume_reference();
   const std::vector<double>& velocity(int d) const { return u_[d]; }
   std::vector<double>& mutable_velocity(int d) { return u_[d]; }
   // Full pressure p = p_d - rho Phi at cell centres, Pa (gauge; its level is fixed by the solver's p_d).

@@ -1,5 +1,9 @@
 // Implicit viscosity (specs/seed-sloshing-cfd.md 8.2 item 4): for each velocity component d, backward Euler
-//   rho_f V (u - u*) / dt = sum_e [ mu A_e / h_e (u_{P+e} - u_P) ]_{faces} + explicit div(mu (grad u)^T)_d V,
+//   rho_f V (u - u*) / dt = sum_e [ mu A_e / h_e (u_{P+e} - u_P) ]_{faces},
+// i.e. div(mu grad u). The transpose part div(mu (grad u)^T) vanishes in each constant-viscosity phase and
+// lives only at the interface; taken explicitly it is unstable there for viscous liquids (gas-side faces
+// with mixed mu but gas density: nu_eff dt / h^2 >> 1, solvers/slosh/REQUESTS.md item 5), so it is left out
+// (docs/slosh.md, "Limitations").
 // on the staggered control volume of the d-face P. Viscosities: cell value on the CV faces normal to d,
 // the average of the 4 cells around the edge on the others; no-slip walls put the wall velocity at the
 // wall (half a cell away), free-slip walls carry no shear. The symmetric positive definite system is
@@ -31,7 +35,6 @@ int SloshSolver::solve_viscosity(double dt) {
       }
     return n ? s / n : 0.0;
   };
-  const std::array<std::vector<double>, 3> u_old = u_;
   int total_iterations = 0;
   for (int d = 0; d < dim; ++d) {
     const std::size_t nf = grid_.face_count(d);
@@ -95,28 +98,6 @@ int SloshSolver::solve_viscosity(double dt) {
                 dg += wmu * a;
                 r += wmu * a * params_.walls[2 * e + 1].velocity[d];
               }
-              // Transpose part d/de (mu du_e/dd) on the upper and lower CV faces normal to e.
-              auto grad_t = [&](int row) {  // row: e-face index of the edge
-                if (row <= 0 || row >= grid_.n(e)) return 0.0;
-                int a0[3] = {i, j, k}, a1[3] = {i, j, k};
-                a0[d] -= 1;
-                a0[e] = row;
-                a1[e] = row;
-                const double du = u_old[e][grid_.face(e, a1[0], a1[1], a1[2])] - u_old[e][grid_.face(e, a0[0], a0[1], a0[2])];
-                int idr[3] = {i, j, k};
-                idr[e] = row - 1;
-                return edge_mu(d, e, idr) * du / grid_.h(d);
-              };
-              r += (grad_t(id[e] + 1) - grad_t(id[e])) * vol / grid_.h(e);
-            } else {
-              // Transpose part d/dd (mu du_d/dd): equal to the normal-stress half already implicit; explicit here.
-              const std::size_t qh = grid_.cell(i, j, k);
-              int cl[3] = {i, j, k};
-              cl[d] -= 1;
-              const std::size_t ql = grid_.cell(cl[0], cl[1], cl[2]);
-              const double gh = mu[qh] * grid_.open(qh) * (u_old[d][P + se] - u_old[d][P]) / grid_.h(d);
-              const double gl = mu[ql] * grid_.open(ql) * (u_old[d][P] - u_old[d][P - se]) / grid_.h(d);
-              r += (gh - gl) * vol / grid_.h(d);
             }
           }
           diag[P] = dg;

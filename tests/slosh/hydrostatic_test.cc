@@ -51,6 +51,7 @@ TEST(Hydrostatic, RestStaysAtRest3D) {
 TEST(CutCells, ClosedRegionEqualsSmallerBox) {
   const double a = 0.05;
   SloshParams small = testing::dam_break(a, 24);  // 4a x 4a on 24 x 24
+  small.walls[1].no_slip = false;  // cut walls carry no shear yet (docs/slosh.md): compare like with like
   SloshParams big = small;
   big.box.nx = 36;  // same spacing, 6a wide, with x >= 4a closed
   CutCellGeometry g = make_box_geometry(big.box);
@@ -61,6 +62,7 @@ TEST(CutCells, ClosedRegionEqualsSmallerBox) {
   for (int j = 0; j <= big.box.ny; ++j)
     for (int i = 24; i < 36; ++i) g.y_aperture[g.box.y_face_index(i, j, 0)] = 0;
   big.geometry = g;
+  small.pressure_tolerance = big.pressure_tolerance = 1e-14;  // compare converged solutions
   SloshSolver s1(small), s2(big);
   for (int n = 0; n < 40; ++n) {
     ASSERT_TRUE(s1.step(1e-3));
@@ -86,9 +88,9 @@ TEST(LateralAcceleration, SteadySurfaceSlope) {
   p.liquid.viscosity = 2.0;
   const double a = 0.2 * 9.81;
   p.motion.acceleration[0] = ScalarProfile::ramp(0, 3.0, a);
-  p.end_time = 5;
+  p.end_time = 8;
   SloshSolver s(p);
-  while (s.time() < p.end_time) ASSERT_TRUE(s.step(p.end_time - s.time()));
+  while (s.time() < p.end_time - 1e-9) ASSERT_TRUE(s.step(p.end_time - s.time()));
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
   for (int i = 4; i < 36; ++i) {

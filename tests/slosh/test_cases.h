@@ -20,6 +20,7 @@ inline SloshParams water_tank(double L, double H, double h, int nx, int ny) {
   p.fill.kind = Fill::Kind::kLevel;
   p.fill.level = h;
   p.motion.gravity = {0, -9.81, 0};
+  p.threads = 1;  // tests share 2 cores with other tests; threading is measured in bench/slosh
   return p;
 }
 
@@ -36,6 +37,7 @@ inline SloshParams cavity(int n, double re) {
   p.motion.gravity = {0, 0, 0};
   p.walls[3].velocity = {1, 0, 0};  // y+ lid
   p.max_dt = 1;
+  p.threads = 1;
   return p;
 }
 
