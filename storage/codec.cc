@@ -41,6 +41,15 @@ void pack_f64le(const double* values, size_t n, std::string* out) {
 
 bool unpack_f64le(std::string_view bytes, size_t n, std::vector<double>* out) {
   if (bytes.size() != 8 * n) return false;
+  if constexpr (host_is_packed_f64le()) {
+    // Aligned source (SQLite's blob buffers come from malloc): append in one pass, without the zero fill of
+    // resize() (which doubles the memory traffic on large reads).
+    if (reinterpret_cast<uintptr_t>(bytes.data()) % alignof(double) == 0) {
+      const auto* p = reinterpret_cast<const double*>(bytes.data());
+      out->insert(out->end(), p, p + n);
+      return true;
+    }
+  }
   size_t start = out->size();
   out->resize(start + n);
   double* dst = out->data() + start;

@@ -5,6 +5,10 @@
 #include <cstdio>
 #include <variant>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 #include "storage/codec.h"
 #include "storage/migrations.h"
 #include "storage/run_rows.h"
@@ -43,6 +47,20 @@ std::string check_result(Db& db, const char* pragma) {
     out += s.text(0);
   }
   return out;
+}
+
+// Reserves room for n doubles. A large read (1 M samples = 8 MB per vector) is dominated by first-touch page
+// faults of the fresh buffer, which are expensive under virtualization; asking for transparent huge pages on
+// the buffer's 2 MiB-aligned interior turns ~2000 faults per 8 MB into ~4 (Linux, THP in "madvise" mode).
+void reserve_large(std::vector<double>* out, size_t n) {
+  out->reserve(out->size() + n);
+#ifdef __linux__
+  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
+  const auto begin = reinterpret_cast<uintptr_t>(out->data() + out->size());
+  const auto end = reinterpret_cast<uintptr_t>(out->data() + out->capacity());
+  const uintptr_t a = (begin + kHuge - 1) & ~(kHuge - 1), b = end & ~(kHuge - 1);
+  if (b > a) madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);  // advisory: failure changes nothing
+#endif
 }
 
 using Param = std::variant<int64_t, std::string>;
@@ -367,30 +385,27 @@ std::vector<ChannelRecord> SqliteStore::channels(const std::string& id) {
 std::vector<Chunk> SqliteStore::read_chunks(const std::string& id, int64_t after_seq,
                                             const std::vector<int>& channel_filter, int64_t max_samples) {
   std::vector<Chunk> out;
-  int max_channel = -1;
-  for (int c : channel_filter) max_channel = std::max(max_channel, c);
-  std::vector<bool> wanted(static_cast<size_t>(max_channel + 1), false);
-  for (int c : channel_filter) {
-    if (c >= 0) wanted[static_cast<size_t>(c)] = true;
+  // The channel filter is part of the SQL: SQLite evaluates WHERE before it materializes the result columns,
+  // so rows of other channels cost no blob I/O (a filter applied after step() would read every blob).
+  std::string sql = "SELECT seq, channel_index, samples, t, v FROM chunks WHERE run_id = ? AND seq > ?";
+  if (!channel_filter.empty()) {
+    sql += " AND channel_index IN (";
+    for (size_t i = 0; i < channel_filter.size(); ++i) sql += i ? ", ?" : "?";
+    sql += ")";
   }
+  sql += " ORDER BY seq";  // served by chunks_seq (run_id, seq)
   try {
     auto db = readers_.lease();
-    // Served by chunks_seq (run_id, seq). channel_index is read before the blobs, so skipped rows cost no
-    // blob I/O (their overflow pages are not touched).
-    auto s = db->use("SELECT seq, channel_index, samples, t, v FROM chunks WHERE run_id = ? AND seq > ? ORDER BY seq");
+    auto s = db->use(sql);  // one cached statement per filter size
     s->bind(1, std::string_view(id)).bind(2, after_seq);
+    for (size_t i = 0; i < channel_filter.size(); ++i) s->bind(static_cast<int>(i) + 3, channel_filter[i]);
     int64_t total = 0;
     while (s->step()) {
-      const int channel = static_cast<int>(s->int64(1));
-      if (!channel_filter.empty() &&
-          (channel < 0 || channel > max_channel || !wanted[static_cast<size_t>(channel)])) {
-        continue;
-      }
       const int64_t n = s->int64(2);
       if (!out.empty() && total + n > max_samples) break;
       Chunk c;
       c.seq = s->int64(0);
-      c.channel_index = channel;
+      c.channel_index = static_cast<int>(s->int64(1));
       // A malformed chunk (blob size != 8 n) comes back with its seq and no samples, so a stream can pass it.
       if (!unpack_f64le(s->blob(3), static_cast<size_t>(n), &c.t) ||
           !unpack_f64le(s->blob(4), static_cast<size_t>(n), &c.v)) {
@@ -438,28 +453,49 @@ Status SqliteStore::read_series(const std::string& id, int channel_index, double
       s->bind(1, std::string_view(id)).bind(2, static_cast<int64_t>(channel_index)).bind(3, t0);
       if (s->step()) lower = s->real(0);
     }
+    // Reserve the output once: an upper bound of the samples kept (edge chunks are trimmed below). Growing
+    // the vectors instead costs twice the memory traffic and, on a VM where a page fault is expensive, most
+    // of the read time.
+    {
+      auto n = db->use(
+          "SELECT coalesce(sum(samples), 0) FROM chunks WHERE run_id = ? AND channel_index = ? AND t_begin >= ? "
+          "AND t_begin <= ?");
+      n->bind(1, std::string_view(id)).bind(2, static_cast<int64_t>(channel_index)).bind(3, lower).bind(4, t1);
+      if (n->step()) {
+        reserve_large(t, static_cast<size_t>(n->int64(0)));
+        reserve_large(v, static_cast<size_t>(n->int64(0)));
+      }
+    }
+    // ORDER BY t_begin, id (not seq): the index chunks_time ends in the rowid id, so this order needs no sort,
+    // whereas a sort on seq would copy every blob into a temporary b-tree (3x slower). Within a run, id order
+    // is seq order: both grow with every insert (a new rowid is always above every existing one).
     auto s = db->use(
-        "SELECT seq, samples, t_end, t, v FROM chunks WHERE run_id = ? AND channel_index = ? AND t_begin >= ? "
-        "AND t_begin <= ? ORDER BY t_begin, seq");
+        "SELECT seq, samples, t_end, t, v, t_begin FROM chunks WHERE run_id = ? AND channel_index = ? "
+        "AND t_begin >= ? AND t_begin <= ? ORDER BY t_begin, id");
     s->bind(1, std::string_view(id)).bind(2, static_cast<int64_t>(channel_index)).bind(3, lower).bind(4, t1);
-    std::vector<double> ct, cv;
+    std::vector<double> ct;
     while (s->step()) {
-      if (s->real(2) < t0) continue;  // the chunk before t0 may end before it
+      const double t_end = s->real(2);
+      if (t_end < t0) continue;  // the chunk before t0 may end before it
       const auto n = static_cast<size_t>(s->int64(1));
-      ct.clear();
-      cv.clear();
-      if (!unpack_f64le(s->blob(3), n, &ct) || !unpack_f64le(s->blob(4), n, &cv)) {
+      std::string_view tb = s->blob(3), vb = s->blob(4);
+      if (tb.size() != 8 * n || vb.size() != 8 * n) {
         t->clear();
         v->clear();
         return Status::DataLoss("run " + id + ": chunk seq " + std::to_string(s->int64(0)) +
                                 " has blobs that do not hold " + std::to_string(n) + " float64 samples");
       }
-      // Trim the edge chunks: binary search in the chunk's (sorted) time axis.
-      auto lo = std::lower_bound(ct.begin(), ct.end(), t0);
-      auto hi = std::upper_bound(lo, ct.end(), t1);
-      const auto a = lo - ct.begin(), b = hi - ct.begin();
-      t->insert(t->end(), lo, hi);
-      v->insert(v->end(), cv.begin() + a, cv.begin() + b);
+      size_t a = 0, b = n;
+      if (s->real(5) < t0 || t_end > t1) {
+        // An edge chunk: find the kept range by binary search in its (sorted) time axis.
+        ct.clear();
+        unpack_f64le(tb, n, &ct);
+        a = static_cast<size_t>(std::lower_bound(ct.begin(), ct.end(), t0) - ct.begin());
+        b = static_cast<size_t>(std::upper_bound(ct.begin() + static_cast<std::ptrdiff_t>(a), ct.end(), t1) - ct.begin());
+      }
+      // Decode the kept range straight from the blobs into the output.
+      unpack_f64le(tb.substr(8 * a, 8 * (b - a)), b - a, t);
+      unpack_f64le(vb.substr(8 * a, 8 * (b - a)), b - a, v);
     }
   } catch (const SqlError& e) {
     t->clear();
