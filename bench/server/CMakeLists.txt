@@ -1,0 +1,20 @@
+# Service benchmarks (issue 2, Speed). Each executable starts its own fsdynd on loopback with a temporary
+# database, measures one figure and prints it with its ratio to the issue's target:
+#   fsdyn_bench_submit_throughput    CreateRun of tiny runs, 8 concurrent gRPC clients   (>= 1,000 runs/s)
+#   fsdyn_bench_stream_throughput    StreamRunResults to one client                      (>= 5 million samples/s)
+#   fsdyn_bench_first_sample_latency CreateRun to first streamed sample, idle server     (<= 20 ms)
+#   fsdyn_bench_history_read         ReadTimeHistory of 1 million samples of one channel (<= 100 ms)
+if(NOT TARGET fsdynd OR NOT TARGET fsdyn_client)
+  return()
+endif()
+find_package(fmt REQUIRED)
+add_library(fsdyn_bench_server_common STATIC bench_common.cc ${PROJECT_SOURCE_DIR}/tests/integration/process.cc)
+target_include_directories(fsdyn_bench_server_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fsdyn_bench_server_common PUBLIC fsdyn_client fmt::fmt Threads::Threads)
+target_compile_definitions(fsdyn_bench_server_common PRIVATE
+  FSDYN_TEST_FSDYND="$<TARGET_FILE:fsdynd>" FSDYN_TEST_CLI="$<TARGET_FILE:fsdyn>")
+add_dependencies(fsdyn_bench_server_common fsdynd)
+foreach(b IN ITEMS submit_throughput stream_throughput first_sample_latency history_read)
+  add_executable(fsdyn_bench_${b} ${b}.cc)
+  target_link_libraries(fsdyn_bench_${b} PRIVATE fsdyn_bench_server_common)
+endforeach()
