@@ -51,8 +51,13 @@ void validate(const SwimParams& p, FieldViolations& out) {
       if (ol.require_in_range(f, p.outline_s[i], 0.0, 1.0) && i > 0 && !(p.outline_s[i] > p.outline_s[i - 1]))
         ol.add(f, "must be strictly increasing");
     }
-    for (std::size_t i = 0; i < p.outline_half_width.size(); ++i)
-      ol.require_non_negative("half_width[" + std::to_string(i) + "]", p.outline_half_width[i]);
+    for (std::size_t i = 0; i < p.outline_half_width.size(); ++i) {
+      const std::string f = "half_width[" + std::to_string(i) + "]";
+      if (!ol.require_non_negative(f, p.outline_half_width[i])) continue;
+      // A source-only panel body needs thickness (spec 6.1): zero is allowed only at the tips.
+      const bool inside = i < p.outline_s.size() && p.outline_s[i] > 0.0 && p.outline_s[i] < 1.0;
+      if (inside && p.outline_half_width[i] == 0.0) ol.add(f, "must be > 0 away from the tips (s / l in (0, 1))");
+    }
   }
   FieldViolations tq = out.scoped("torque");
   tq.require_finite("amplitude", p.torque.amplitude);
