@@ -28,3 +28,7 @@ if(FSDYN_BUILD_JOBS OR FSDYN_BUILD_SERVICE)
   target_link_libraries(rig_job_test PRIVATE fsdyn_jobs fsdyn_examples GTest::gtest_main)
   gtest_discover_tests(rig_job_test PROPERTIES LABELS validation)
 endif()
+
+add_executable(rig_solver_extras_test solver_extras_test.cc)
+target_link_libraries(rig_solver_extras_test PRIVATE fsdyn_rig GTest::gtest_main)
+gtest_discover_tests(rig_solver_extras_test PROPERTIES LABELS unit)

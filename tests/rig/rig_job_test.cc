@@ -103,11 +103,15 @@ TEST(RigJob, SatellS1RecordsCollarContact) {
 // A US spec and the same rig typed in SI give the same angles (unit conversion, spec K8).
 TEST(RigJob, UsAndSiSpecsAgree) {
   fsdyn::v1::RunSpec us = example("rig/seed_nominal");
+  // Fix p in both: left unset it is balanced in each system's standard gravity, and 32.174 ft/s^2 (the
+  // seed's) is 9.806635 m/s^2, not 9.80665.
+  us.mutable_rig()->mutable_upper()->set_cg_height(0.07600420268);
   fsdyn::v1::RunSpec si = us;
   auto* r = si.mutable_rig();
   r->set_units(fsdyn::v1::UNIT_SYSTEM_SI);
   using namespace rig_spec;
   r->mutable_upper()->set_mass(us.rig().upper().mass() * kSlug);
+  r->mutable_upper()->set_cg_height(0.07600420268 * kFoot);
   r->mutable_upper()->mutable_inertia()->set_xx(0.444 * kSlugFt2);
   r->mutable_upper()->mutable_inertia()->set_yy(0.233 * kSlugFt2);
   r->mutable_upper()->mutable_inertia()->set_zz(0.448 * kSlugFt2);
