@@ -1,0 +1,107 @@
+// The flex job adapter (jobs/flex_job.cc): every examples/flex case file parses into fsdyn.v1.RunSpec,
+// validates clean and runs a shortened version into a MemoryContext; bad specs name every violated field with
+// its "flex."-prefixed path at once.
+#include <gtest/gtest.h>
+
+#include <google/protobuf/util/json_util.h>
+
+#include <set>
+
+#include "examples/embedded_examples.h"
+#include "jobs/kinds.h"
+#include "solvers/common/memory_context.h"
+
+namespace fsdyn::jobs {
+namespace {
+
+fsdyn::v1::RunSpec parse(std::string_view json) {
+  fsdyn::v1::RunSpec spec;
+  const auto st = google::protobuf::util::JsonStringToMessage(std::string(json), &spec);
+  EXPECT_TRUE(st.ok()) << st.message();
+  return spec;
+}
+
+std::set<std::string> fields(const FieldViolations& v) {
+  std::set<std::string> out;
+  for (const auto& f : v.list()) out.insert(f.field);
+  return out;
+}
+
+TEST(FlexJob, EveryExampleValidatesAndRunsShortened) {
+  const JobKind* k = find_job_kind(fsdyn::v1::RunSpec::kFlex);
+  ASSERT_NE(k, nullptr);
+  int count = 0;
+  for (const auto& ex : fsdyn::examples::embedded_examples()) {
+    if (ex.name.substr(0, 5) != "flex/") continue;
+    ++count;
+    fsdyn::v1::RunSpec spec = parse(ex.json);
+    FieldViolations v;
+    k->validate(spec, v);
+    ASSERT_TRUE(v.empty()) << ex.name << ": " << v.list()[0].field << " " << v.list()[0].description;
+    spec.mutable_flex()->set_end_time(std::min(0.1, spec.flex().end_time()));
+    const ResourceEstimate est = k->estimate(spec);
+    EXPECT_GT(est.cells, 3) << ex.name;
+    MemoryContext ctx;
+    const SolverOutcome out = k->run(spec, ctx);
+    EXPECT_EQ(out.status, SolverStatus::kCompleted) << ex.name << " " << out.message;
+    EXPECT_GT(ctx.sample_count(), 1u) << ex.name;
+    // Every recorded value is finite.
+    for (const auto& c : ctx.channels())
+      for (double x : ctx.series(c.name)) ASSERT_TRUE(std::isfinite(x)) << ex.name << " " << c.name;
+  }
+  EXPECT_GE(count, 7);
+}
+
+TEST(FlexJob, BadSpecNamesEveryFieldPath) {
+  const JobKind* k = find_job_kind(fsdyn::v1::RunSpec::kFlex);
+  ASSERT_NE(k, nullptr);
+  fsdyn::v1::RunSpec spec;
+  for (const auto& ex : fsdyn::examples::embedded_examples())
+    if (ex.name == "flex/s1_spinup_no_tilt") spec = parse(ex.json);
+  auto* f = spec.mutable_flex();
+  f->mutable_beams(0)->set_length(-1);
+  f->mutable_beams(1)->mutable_section()->set_diameter(0);
+  f->mutable_beams(1)->mutable_section()->set_area(0);
+  f->mutable_bodies(0)->set_mass(0);
+  f->mutable_joints(2)->clear_parents();
+  f->mutable_joints(2)->add_parents("nowhere");
+  f->mutable_integrator()->set_dt(0.2);  // omega dt = 1.26 for the explicit rigid phase
+  f->mutable_integrator()->set_gamma(0.7);
+  f->mutable_integrator()->set_beta(0.3);
+  f->add_impulses()->set_body("no_such_body");
+  FieldViolations v;
+  k->validate(spec, v);
+  const auto got = fields(v);
+  for (const char* want : {"flex.model.beams[0].length", "flex.model.beams[1].section.area",
+                           "flex.model.bodies[0].mass", "flex.model.joints[2].parents[0]", "flex.integrator.dt",
+                           "flex.integrator.beta", "flex.impulses[0].body"})
+    EXPECT_TRUE(got.count(want)) << "missing " << want;
+  for (const auto& x : v.list()) EXPECT_FALSE(x.description.empty()) << x.field;
+  // A cycle and a dangling member.
+  fsdyn::v1::RunSpec cyc;
+  auto* c = cyc.mutable_flex();
+  c->set_end_time(1);
+  auto* b = c->add_bodies();
+  b->set_name("a");
+  b->set_mass(1);
+  b = c->add_bodies();
+  b->set_name("b");
+  b->set_mass(1);
+  b = c->add_bodies();
+  b->set_name("lonely");
+  b->set_mass(1);
+  auto* j = c->add_joints();
+  j->set_child("a");
+  j->add_parents("b");
+  j = c->add_joints();
+  j->set_child("b");
+  j->add_parents("a");
+  FieldViolations v2;
+  k->validate(cyc, v2);
+  const auto got2 = fields(v2);
+  EXPECT_TRUE(got2.count("flex.model.joints[0].parents")) << "cycle not reported";
+  EXPECT_TRUE(got2.count("flex.model.bodies[2].name")) << "unattached body not reported";
+}
+
+}  // namespace
+}  // namespace fsdyn::jobs
