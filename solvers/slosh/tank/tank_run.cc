@@ -18,6 +18,8 @@ SloshParams make_tank_params(const TankRunSpec& s) {
   p.gas = s.gas;
   p.fill.kind = Fill::Kind::kLevel;
   p.fill.level = s.shape.fill_height(s.fill_fraction);
+  p.fill.wave_amplitude = s.initial_wave_amplitude;
+  p.fill.wave_mode = 1;
   p.motion = spin_up_motion(s.spin_up, s.end_time);
   p.end_time = s.end_time;
   p.cfl = s.cfl;

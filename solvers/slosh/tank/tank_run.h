@@ -29,6 +29,9 @@ struct TankSensor {
 struct TankRunSpec {
   TankShape shape = TankShape::sphere(0.0741);
   double fill_fraction = 0.5;                 // [-] (0, 1)
+  // [m] initial surface perturbation a cos(pi (x - x0) / Lx) across the grid box (x0, Lx: its x extent),
+  // antisymmetric about the tank centre: excites the first sloshing mode (test A11); 0: flat.
+  double initial_wave_amplitude = 0;
   SpinUpSpec spin_up;
   Fluid liquid{1260, 1260 * 1.18e-3};         // glycerin (spec 9 item 25): rho 1260, nu 1.18e-3 m^2/s
   Fluid gas{1.2, 1.8e-5};                     // air
