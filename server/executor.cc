@@ -1,0 +1,203 @@
+#include "server/executor.h"
+
+#include <filesystem>
+
+#include <grpcpp/support/status.h>
+
+#include "jobs/kinds.h"
+#include "server/log.h"
+
+namespace fsdyn::server {
+
+namespace {
+
+storage::RunError make_error(grpc::StatusCode code, std::string reason, std::string message, int64_t step, double time) {
+  storage::RunError e;
+  e.code = static_cast<int>(code);
+  e.reason = std::move(reason);
+  e.message = std::move(message);
+  e.metadata["step"] = std::to_string(step);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", time);
+  e.metadata["time"] = buf;
+  return e;
+}
+
+}  // namespace
+
+LocalExecutor::LocalExecutor(storage::Store& store, ExecutorOptions options) : store_(store), options_(std::move(options)) {
+  if (options_.workers < 1) options_.workers = 1;
+}
+
+LocalExecutor::~LocalExecutor() { shutdown(); }
+
+void LocalExecutor::start() {
+  for (int i = 0; i < options_.workers; ++i) threads_.emplace_back([this, i] { worker_loop(i); });
+}
+
+void LocalExecutor::wake() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++pending_wakes_;
+  }
+  wake_.notify_one();
+}
+
+bool LocalExecutor::cancel(const std::string& run_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = running_.find(run_id);
+  if (it == running_.end()) return false;
+  it->second->raise(StopReason::kCancel);
+  return true;
+}
+
+int LocalExecutor::running_count() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return static_cast<int>(running_.size());
+}
+
+void LocalExecutor::shutdown() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopping_ && threads_.empty()) return;
+    stopping_ = true;
+    for (auto& [id, signal] : running_) signal->raise(StopReason::kShutdown);
+  }
+  wake_.notify_all();
+  for (auto& t : threads_)
+    if (t.joinable()) t.join();
+  threads_.clear();
+}
+
+void LocalExecutor::worker_loop(int index) {
+  while (true) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (stopping_) return;
+      if (pending_wakes_ == 0) wake_.wait_for(lock, std::chrono::milliseconds(500));
+      if (stopping_) return;
+      if (pending_wakes_ > 0) --pending_wakes_;
+    }
+    // Drain the queue before sleeping again.
+    while (true) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (stopping_) return;
+      }
+      std::optional<storage::RunRecord> run = store_.claim_next_run();
+      if (!run) break;
+      log_event(LogLevel::kInfo, "run_started", {{"run", run->id}, {"kind", run->kind}, {"worker", index}, {"attempt", run->attempt}});
+      execute(*run);
+    }
+  }
+}
+
+void LocalExecutor::execute(const storage::RunRecord& run) {
+  auto signal = std::make_shared<StopSignal>();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running_[run.id] = signal;
+    if (stopping_) signal->raise(StopReason::kShutdown);
+  }
+  // A cancel that arrived between claim and registration.
+  if (auto now = store_.get_run(run.id); now && now->state == storage::RunState::kCancelling) signal->raise(StopReason::kCancel);
+
+  auto wall = run.max_wall_time_ms > 0 ? std::chrono::milliseconds(run.max_wall_time_ms) : options_.default_wall_time;
+  if (wall > options_.max_wall_time) wall = options_.max_wall_time;
+  std::string artifacts;
+  if (!options_.artifact_root.empty()) {
+    std::error_code ec;
+    artifacts = (std::filesystem::path(options_.artifact_root) / run.id).string();
+    std::filesystem::create_directories(artifacts, ec);
+    if (ec) artifacts.clear();
+  }
+  RunContext ctx(store_, run.id, signal, std::chrono::steady_clock::now() + wall, artifacts);
+  const auto started = std::chrono::steady_clock::now();
+
+  storage::RunState state = storage::RunState::kSucceeded;
+  storage::RunError error;
+  bool requeue = false;
+  fsdyn::v1::RunSpec spec;
+  const jobs::JobKind* kind = nullptr;
+  if (!spec.ParseFromString(run.spec) || !(kind = jobs::find_job_kind(spec.kind_case()))) {
+    state = storage::RunState::kFailed;
+    error = make_error(grpc::StatusCode::INTERNAL, "UNKNOWN_KIND", "this server cannot run kind '" + run.kind + "'", 0, 0);
+  } else {
+    SolverOutcome outcome;
+    try {
+      outcome = kind->run(spec, ctx);
+    } catch (const std::exception& ex) {
+      outcome = SolverOutcome::failed("INTERNAL", std::string("solver raised an exception: ") + ex.what(), 0, 0);
+    } catch (...) {
+      outcome = SolverOutcome::failed("INTERNAL", "solver raised an unknown exception", 0, 0);
+    }
+    try {
+      ctx.flush();
+    } catch (const std::exception& ex) {
+      outcome = SolverOutcome::failed("STORAGE_ERROR", ex.what(), outcome.step, outcome.time);
+    }
+    switch (outcome.status) {
+      case SolverStatus::kCompleted:
+        state = storage::RunState::kSucceeded;
+        break;
+      case SolverStatus::kStopped:
+        switch (signal->reason()) {
+          case StopReason::kCancel:
+            state = storage::RunState::kCancelled;
+            error = make_error(grpc::StatusCode::CANCELLED, "CANCELLED", "cancelled by request", outcome.step, outcome.time);
+            break;
+          case StopReason::kWallTime:
+            state = storage::RunState::kFailed;
+            error = make_error(grpc::StatusCode::DEADLINE_EXCEEDED, "WALL_TIME_EXCEEDED",
+                               "run exceeded its wall-time limit of " + std::to_string(wall.count() / 1000.0) + " s",
+                               outcome.step, outcome.time);
+            break;
+          case StopReason::kShutdown:
+            requeue = true;
+            break;
+          case StopReason::kNone:
+            state = storage::RunState::kFailed;
+            error = make_error(grpc::StatusCode::INTERNAL, "STOPPED", "solver stopped without a stop request", outcome.step,
+                               outcome.time);
+            break;
+        }
+        break;
+      case SolverStatus::kDiverged:
+        state = storage::RunState::kFailed;
+        error = make_error(grpc::StatusCode::ABORTED, outcome.reason.empty() ? "SOLVER_DIVERGED" : outcome.reason,
+                           outcome.message, outcome.step, outcome.time);
+        break;
+      case SolverStatus::kFailed:
+        state = storage::RunState::kFailed;
+        error = make_error(grpc::StatusCode::ABORTED, outcome.reason.empty() ? "SOLVER_FAILED" : outcome.reason,
+                           outcome.message, outcome.step, outcome.time);
+        break;
+    }
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  ctx.add_summary("wall_time", wall_s, "s");
+  ctx.add_summary("samples_written", static_cast<double>(ctx.samples_written()), "1");
+
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running_.erase(run.id);
+  }
+  if (requeue) {
+    store_.requeue_run(run.id, "requeued: server shut down while the run was RUNNING");
+    log_event(LogLevel::kInfo, "run_requeued", {{"run", run.id}, {"reason", "shutdown"}});
+    return;
+  }
+  fsdyn::v1::Run holder;
+  *holder.mutable_summary() = ctx.summary();
+  auto st = store_.finish_run(run.id, state, error, holder.SerializeAsString());
+  log_event(state == storage::RunState::kSucceeded ? LogLevel::kInfo : LogLevel::kWarn, "run_finished",
+            {{"run", run.id},
+             {"state", storage::to_string(state)},
+             {"reason", error.reason},
+             {"message", error.message},
+             {"wall_time_s", wall_s},
+             {"samples", ctx.samples_written()},
+             {"store_ok", st.ok()}});
+}
+
+}  // namespace fsdyn::server

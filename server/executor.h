@@ -1,0 +1,61 @@
+// LocalExecutor runs queued runs on a pool of worker threads inside the server process (docs/design.md
+// "Execution"). Each worker claims the highest-priority oldest QUEUED run from the store, runs its JobKind
+// into a RunContext and records the outcome: SUCCEEDED, FAILED (with the solver's reason, step and time) or
+// CANCELLED. Cancellation and the wall-time limit are cooperative: the solver sees stop_requested().
+//
+// shutdown() drains: no new claims, running solvers are asked to stop, and a run interrupted that way is put
+// back in the queue for the next start. Thread-safe.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "server/run_context.h"
+#include "storage/store.h"
+
+namespace fsdyn::server {
+
+struct ExecutorOptions {
+  int workers = 1;
+  std::chrono::milliseconds default_wall_time{std::chrono::hours(1)};
+  std::chrono::milliseconds max_wall_time{std::chrono::hours(24)};
+  std::string artifact_root;  // per-run folders <root>/<run id>; empty = no artifacts
+};
+
+class LocalExecutor {
+ public:
+  LocalExecutor(storage::Store& store, ExecutorOptions options);
+  ~LocalExecutor();
+
+  void start();
+  // A run was queued: wake an idle worker.
+  void wake();
+  // Asks a running run to stop as cancelled; false if it is not running here.
+  bool cancel(const std::string& run_id);
+  // Stops claiming, asks running solvers to stop, waits for the workers, requeues interrupted runs.
+  void shutdown();
+  int running_count() const;
+  int worker_count() const { return options_.workers; }
+
+ private:
+  void worker_loop(int index);
+  void execute(const storage::RunRecord& run);
+
+  storage::Store& store_;
+  ExecutorOptions options_;
+  std::vector<std::thread> threads_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stopping_ = false;
+  int pending_wakes_ = 0;
+  std::map<std::string, std::shared_ptr<StopSignal>> running_;
+};
+
+}  // namespace fsdyn::server

@@ -1,0 +1,67 @@
+#include "server/grpc_service.h"
+
+namespace fsdyn::server {
+
+bool authorized(const grpc::ServerContext& context, const std::string& token) {
+  if (token.empty()) return true;
+  const auto& md = context.client_metadata();
+  auto it = md.find("authorization");
+  if (it == md.end()) return false;
+  return std::string(it->second.data(), it->second.size()) == "Bearer " + token;
+}
+
+namespace {
+// Runs `call` when authorized and copies its value into *out.
+template <typename T, typename Call>
+grpc::Status answer(const grpc::ServerContext* ctx, const std::string& token, T* out, Call&& call) {
+  if (!authorized(*ctx, token)) return to_grpc_status(ApiError::unauthenticated());
+  auto result = call();
+  if (!result.ok()) return to_grpc_status(result.error());
+  *out = std::move(result.value());
+  return grpc::Status::OK;
+}
+}  // namespace
+
+grpc::Status GrpcRunsService::CreateRun(grpc::ServerContext* c, const fsdyn::v1::CreateRunRequest* r, fsdyn::v1::Run* o) {
+  return answer(c, token_, o, [&] { return service_.create_run(*r); });
+}
+grpc::Status GrpcRunsService::GetRun(grpc::ServerContext* c, const fsdyn::v1::GetRunRequest* r, fsdyn::v1::Run* o) {
+  return answer(c, token_, o, [&] { return service_.get_run(*r); });
+}
+grpc::Status GrpcRunsService::ListRuns(grpc::ServerContext* c, const fsdyn::v1::ListRunsRequest* r, fsdyn::v1::ListRunsResponse* o) {
+  return answer(c, token_, o, [&] { return service_.list_runs(*r); });
+}
+grpc::Status GrpcRunsService::CancelRun(grpc::ServerContext* c, const fsdyn::v1::CancelRunRequest* r, fsdyn::v1::Run* o) {
+  return answer(c, token_, o, [&] { return service_.cancel_run(*r); });
+}
+grpc::Status GrpcRunsService::DeleteRun(grpc::ServerContext* c, const fsdyn::v1::DeleteRunRequest* r, fsdyn::v1::DeleteRunResponse* o) {
+  return answer(c, token_, o, [&] { return service_.delete_run(*r); });
+}
+grpc::Status GrpcRunsService::WaitRun(grpc::ServerContext* c, const fsdyn::v1::WaitRunRequest* r, fsdyn::v1::Run* o) {
+  // WaitRun's timeout is clamped to the call deadline (service-conventions.md 2.2).
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(c->deadline() - std::chrono::system_clock::now());
+  const auto clamped = c->deadline() == std::chrono::system_clock::time_point::max() ? std::chrono::steady_clock::time_point::max() : deadline;
+  return answer(c, token_, o, [&] { return service_.wait_run(*r, clamped); });
+}
+grpc::Status GrpcRunsService::StreamRunResults(grpc::ServerContext* c, const fsdyn::v1::StreamRunResultsRequest* r,
+                                               grpc::ServerWriter<fsdyn::v1::ResultChunk>* writer) {
+  if (!authorized(*c, token_)) return to_grpc_status(ApiError::unauthenticated());
+  auto err = service_.stream_results(
+      *r, [&](const fsdyn::v1::ResultChunk& chunk) { return writer->Write(chunk); }, [&] { return c->IsCancelled(); });
+  if (err) return to_grpc_status(*err);
+  if (service_.draining()) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is draining; resume with after_seq elsewhere or later");
+  return grpc::Status::OK;
+}
+grpc::Status GrpcRunsService::ReadTimeHistory(grpc::ServerContext* c, const fsdyn::v1::ReadTimeHistoryRequest* r, fsdyn::v1::TimeHistory* o) {
+  return answer(c, token_, o, [&] { return service_.read_time_history(*r); });
+}
+grpc::Status GrpcRunsService::ListExamples(grpc::ServerContext* c, const fsdyn::v1::ListExamplesRequest* r, fsdyn::v1::ListExamplesResponse* o) {
+  return answer(c, token_, o, [&] { return service_.list_examples(*r); });
+}
+grpc::Status GrpcAnalysisService::AnalyzeRigStability(grpc::ServerContext* c, const fsdyn::v1::AnalyzeRigStabilityRequest* r,
+                                                      fsdyn::v1::RigStabilityReport* o) {
+  return answer(c, token_, o, [&] { return service_.analyze_rig_stability(*r); });
+}
+
+}  // namespace fsdyn::server

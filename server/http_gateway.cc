@@ -1,0 +1,320 @@
+#include "server/http_gateway.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include <google/protobuf/util/json_util.h>
+#include <httplib.h>
+
+#include "server/openapi_document.h"
+
+namespace fsdyn::server {
+
+namespace {
+
+using google::protobuf::util::JsonParseOptions;
+using google::protobuf::util::JsonPrintOptions;
+
+std::string to_json(const google::protobuf::Message& m) {
+  JsonPrintOptions o;
+  o.always_print_primitive_fields = true;
+  std::string out;
+  (void)google::protobuf::util::MessageToJsonString(m, &out, o);
+  return out;
+}
+
+void send_error(httplib::Response& res, const ApiError& e) {
+  res.status = e.http_status_override ? e.http_status_override : http_status_for(e.code);
+  res.set_content(to_http_json(e), "application/json");
+}
+
+template <typename T>
+void send(httplib::Response& res, const ApiResult<T>& r) {
+  if (!r.ok()) return send_error(res, r.error());
+  res.status = 200;
+  res.set_content(to_json(r.value()), "application/json");
+}
+
+// Parses a JSON body into `m` (unknown fields are errors). An empty body is an empty message.
+bool parse_body(const httplib::Request& req, google::protobuf::Message* m, httplib::Response& res) {
+  if (req.body.empty()) return true;
+  JsonParseOptions o;
+  o.ignore_unknown_fields = false;
+  auto st = google::protobuf::util::JsonStringToMessage(req.body, m, o);
+  if (st.ok()) return true;
+  send_error(res, ApiError::invalid_argument("request body is not a valid " + m->GetDescriptor()->name() + ": " + std::string(st.message()),
+                                             {{"body", std::string(st.message())}}));
+  return false;
+}
+
+bool parse_int(const std::string& s, int64_t* out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  long long v = std::strtoll(s.c_str(), &end, 10);
+  if (*end != '\0') return false;
+  *out = v;
+  return true;
+}
+
+bool parse_double(const std::string& s, double* out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  double v = std::strtod(s.c_str(), &end);
+  if (*end != '\0' || !std::isfinite(v)) return false;
+  *out = v;
+  return true;
+}
+
+std::vector<std::string> split_csv(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream in(s);
+  while (std::getline(in, cur, ','))
+    if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// CSV of a time history: wide ("t,a,b") when every series shares one time axis, else long ("channel,t,value").
+std::string history_csv(const fsdyn::v1::TimeHistory& h) {
+  std::string out;
+  bool shared = h.series_size() > 0;
+  for (int i = 1; i < h.series_size() && shared; ++i)
+    shared = h.series(i).t_size() == h.series(0).t_size() &&
+             std::equal(h.series(i).t().begin(), h.series(i).t().end(), h.series(0).t().begin());
+  if (shared) {
+    out = "t";
+    for (const auto& s : h.series()) out += "," + s.channel();
+    out += "\n";
+    for (int k = 0; k < h.series(0).t_size(); ++k) {
+      out += format_number(h.series(0).t(k));
+      for (const auto& s : h.series()) out += "," + format_number(s.values(k));
+      out += "\n";
+    }
+  } else {
+    out = "channel,t,value\n";
+    for (const auto& s : h.series())
+      for (int k = 0; k < s.t_size(); ++k) out += s.channel() + "," + format_number(s.t(k)) + "," + format_number(s.values(k)) + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+HttpGateway::HttpGateway(RunService& service, const LocalExecutor& executor, HttpOptions options)
+    : service_(service), executor_(executor), options_(std::move(options)), server_(std::make_unique<httplib::Server>()) {
+  install_routes();
+}
+
+HttpGateway::~HttpGateway() { stop(); }
+
+int HttpGateway::bind() {
+  if (options_.port == 0) return server_->bind_to_any_port(options_.host.c_str());
+  return server_->bind_to_port(options_.host.c_str(), options_.port) ? options_.port : -1;
+}
+
+void HttpGateway::start() {
+  thread_ = std::thread([this] { server_->listen_after_bind(); });
+}
+
+void HttpGateway::stop() {
+  if (server_) server_->stop();
+  if (thread_.joinable()) thread_.join();
+}
+
+void HttpGateway::install_routes() {
+  auto& s = *server_;
+  const int threads = options_.threads;
+  s.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  s.set_payload_max_length(options_.max_body_bytes);
+  s.set_keep_alive_max_count(1000);
+
+  const std::string token = options_.token;
+  s.set_pre_routing_handler([token](const httplib::Request& req, httplib::Response& res) {
+    if (token.empty() || req.path == "/healthz" || req.path == "/v1/openapi.json") return httplib::Server::HandlerResponse::Unhandled;
+    if (req.get_header_value("Authorization") == "Bearer " + token) return httplib::Server::HandlerResponse::Unhandled;
+    send_error(res, ApiError::unauthenticated());
+    return httplib::Server::HandlerResponse::Handled;
+  });
+  s.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return;
+    ApiError e;
+    if (res.status == 413) {
+      e = ApiError::resource_exhausted("max_body_bytes", "request body is larger than the server accepts", 413);
+    } else if (res.status == 404) {
+      e.code = grpc::StatusCode::NOT_FOUND;
+      e.message = "no route for " + req.method + " " + req.path + " (see /v1/openapi.json)";
+      e.reason = "NO_ROUTE";
+    } else {
+      e.code = grpc::StatusCode::UNKNOWN;
+      e.message = "HTTP error " + std::to_string(res.status);
+      e.http_status_override = res.status;
+    }
+    send_error(res, e);
+  });
+  s.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+    std::string what = "unknown";
+    try {
+      std::rethrow_exception(ep);
+    } catch (const std::exception& ex) {
+      what = ex.what();
+    } catch (...) {
+    }
+    send_error(res, ApiError::internal("internal error: " + what));
+  });
+
+  s.Post("/v1/runs", [this](const httplib::Request& req, httplib::Response& res) {
+    fsdyn::v1::CreateRunRequest r;
+    if (!parse_body(req, &r, res)) return;
+    send(res, service_.create_run(r));
+  });
+  s.Get("/v1/runs", [this](const httplib::Request& req, httplib::Response& res) {
+    fsdyn::v1::ListRunsRequest r;
+    int64_t n = 0;
+    if (req.has_param("page_size")) {
+      if (!parse_int(req.get_param_value("page_size"), &n))
+        return send_error(res, ApiError::invalid_argument("page_size must be an integer", {{"page_size", "must be an integer"}}));
+      r.set_page_size(static_cast<int32_t>(n));
+    }
+    r.set_page_token(req.get_param_value("page_token"));
+    r.set_filter(req.get_param_value("filter"));
+    r.set_order_by(req.get_param_value("order_by"));
+    send(res, service_.list_runs(r));
+  });
+  s.Get(R"(/v1/runs/([^/:]+))", [this](const httplib::Request& req, httplib::Response& res) {
+    fsdyn::v1::GetRunRequest r;
+    r.set_id(req.matches[1]);
+    send(res, service_.get_run(r));
+  });
+  s.Delete(R"(/v1/runs/([^/:]+))", [this](const httplib::Request& req, httplib::Response& res) {
+    fsdyn::v1::DeleteRunRequest r;
+    r.set_id(req.matches[1]);
+    send(res, service_.delete_run(r));
+  });
+  s.Post(R"(/v1/runs/([^/:]+):cancel)", [this](const httplib::Request& req, httplib::Response& res) {
+    fsdyn::v1::CancelRunRequest r;
+    if (!parse_body(req, &r, res)) return;
+    r.set_id(req.matches[1]);
+    send(res, service_.cancel_run(r));
+  });
+  s.Post(R"(/v1/runs/([^/:]+):wait)", [this](const httplib::Request& req, httplib::Response& res) {
+    fsdyn::v1::WaitRunRequest r;
+    if (!parse_body(req, &r, res)) return;
+    r.set_id(req.matches[1]);
+    send(res, service_.wait_run(r, std::chrono::steady_clock::time_point::max()));
+  });
+  s.Get(R"(/v1/runs/([^/:]+)/results:stream)", [this](const httplib::Request& req, httplib::Response& res) {
+    fsdyn::v1::StreamRunResultsRequest r;
+    r.set_id(req.matches[1]);
+    int64_t after = 0;
+    const std::string last_event = req.get_header_value("Last-Event-ID");
+    const std::string after_text = req.has_param("after_seq") ? req.get_param_value("after_seq") : last_event;
+    if (!after_text.empty() && !parse_int(after_text, &after))
+      return send_error(res, ApiError::invalid_argument("after_seq must be an integer", {{"after_seq", "must be an integer"}}));
+    r.set_after_seq(after);
+    for (const auto& c : split_csv(req.get_param_value("channels"))) r.add_channels(c);
+    const std::string format = req.has_param("format") ? req.get_param_value("format") : "sse";
+    if (format != "sse" && format != "ndjson")
+      return send_error(res, ApiError::invalid_argument("format must be sse or ndjson", {{"format", "must be sse or ndjson"}}));
+    // Check existence and channels before committing to a 200 stream.
+    fsdyn::v1::GetRunRequest probe;
+    probe.set_id(r.id());
+    auto run = service_.get_run(probe);
+    if (!run.ok()) return send_error(res, run.error());
+    const bool sse = format == "sse";
+    res.set_header("Cache-Control", "no-cache");
+    res.set_chunked_content_provider(sse ? "text/event-stream" : "application/x-ndjson",
+                                     [this, r, sse](size_t, httplib::DataSink& sink) {
+                                       bool open = true;
+                                       auto emit = [&](const fsdyn::v1::ResultChunk& chunk) {
+                                         std::string line;
+                                         if (sse) {
+                                           line = "id: " + std::to_string(chunk.seq()) + "\n";
+                                           line += chunk.has_run() ? "event: end\n" : (chunk.channel().empty() ? "event: heartbeat\n" : "");
+                                           line += "data: " + to_json(chunk) + "\n\n";
+                                         } else {
+                                           line = "{\"result\":" + to_json(chunk) + "}\n";
+                                         }
+                                         open = sink.write(line.data(), line.size());
+                                         return open;
+                                       };
+                                       auto err = service_.stream_results(r, emit, [&] { return !open || !sink.is_writable(); });
+                                       if (err) {
+                                         const std::string body = to_http_json(*err);
+                                         const std::string line = sse ? "event: error\ndata: " + body + "\n\n" : body + "\n";
+                                         sink.write(line.data(), line.size());
+                                       }
+                                       sink.done();
+                                       return true;
+                                     });
+  });
+  s.Get(R"(/v1/runs/([^/:]+)/history)", [this](const httplib::Request& req, httplib::Response& res) {
+    fsdyn::v1::ReadTimeHistoryRequest r;
+    r.set_id(req.matches[1]);
+    for (const auto& c : split_csv(req.get_param_value("channels"))) r.add_channels(c);
+    double x = 0;
+    std::vector<FieldViolation> bad;
+    if (req.has_param("t0")) {
+      if (parse_double(req.get_param_value("t0"), &x)) r.set_t0(x);
+      else bad.push_back({"t0", "must be a finite number"});
+    }
+    if (req.has_param("t1")) {
+      if (parse_double(req.get_param_value("t1"), &x)) r.set_t1(x);
+      else bad.push_back({"t1", "must be a finite number"});
+    }
+    int64_t n = 0;
+    if (req.has_param("max_points")) {
+      if (parse_int(req.get_param_value("max_points"), &n)) r.set_max_points(static_cast<int32_t>(n));
+      else bad.push_back({"max_points", "must be an integer"});
+    }
+    const std::string format = req.has_param("format") ? req.get_param_value("format") : "json";
+    if (format != "json" && format != "csv") bad.push_back({"format", "must be json or csv"});
+    if (!bad.empty()) return send_error(res, ApiError::invalid_argument("bad query parameters", bad));
+    auto h = service_.read_time_history(r);
+    if (!h.ok()) return send_error(res, h.error());
+    if (format == "csv") {
+      res.set_content(history_csv(h.value()), "text/csv");
+    } else {
+      send(res, h);
+    }
+  });
+  s.Get("/v1/examples", [this](const httplib::Request&, httplib::Response& res) {
+    send(res, service_.list_examples(fsdyn::v1::ListExamplesRequest{}));
+  });
+  s.Post("/v1/rig:stability", [this](const httplib::Request& req, httplib::Response& res) {
+    fsdyn::v1::AnalyzeRigStabilityRequest r;
+    if (!parse_body(req, &r, res)) return;
+    send(res, service_.analyze_rig_stability(r));
+  });
+  s.Get("/v1/openapi.json", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(std::string(openapi_document()), "application/json");
+  });
+  s.Get("/healthz", [this](const httplib::Request&, httplib::Response& res) {
+    const bool serving = !service_.draining();
+    res.status = serving ? 200 : 503;
+    res.set_content(serving ? R"({"status":"SERVING"})" : R"({"status":"NOT_SERVING"})", "application/json");
+  });
+  s.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
+    const auto& c = service_.counters();
+    std::string m;
+    m += "# HELP fsdyn_runs_created_total Runs accepted by CreateRun.\n# TYPE fsdyn_runs_created_total counter\n";
+    m += "fsdyn_runs_created_total " + std::to_string(c.runs_created.load()) + "\n";
+    m += "# HELP fsdyn_runs_rejected_total CreateRun calls refused (invalid spec or limits).\n# TYPE fsdyn_runs_rejected_total counter\n";
+    m += "fsdyn_runs_rejected_total " + std::to_string(c.runs_rejected.load()) + "\n";
+    m += "# HELP fsdyn_samples_streamed_total Samples sent on result streams.\n# TYPE fsdyn_samples_streamed_total counter\n";
+    m += "fsdyn_samples_streamed_total " + std::to_string(c.samples_streamed.load()) + "\n";
+    m += "# HELP fsdyn_runs_running Runs executing now.\n# TYPE fsdyn_runs_running gauge\n";
+    m += "fsdyn_runs_running " + std::to_string(executor_.running_count()) + "\n";
+    m += "# HELP fsdyn_workers Worker threads.\n# TYPE fsdyn_workers gauge\n";
+    m += "fsdyn_workers " + std::to_string(executor_.worker_count()) + "\n";
+    res.set_content(m, "text/plain; version=0.0.4");
+  });
+}
+
+}  // namespace fsdyn::server

@@ -1,0 +1,70 @@
+// fsdynd: the fsdyn simulation server. Flags, or a config file of the same keys (--config FILE, TOML/INI as
+// CLI11 reads it), choose ports, database, workers and limits. Prints one line when ready:
+//   fsdynd ready grpc_port=N http_port=M
+// and JSON log lines on stderr. SIGTERM or SIGINT drains gracefully and exits 0.
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <pthread.h>
+
+#include <CLI/CLI.hpp>
+
+#include "server/log.h"
+#include "server/server_app.h"
+
+int main(int argc, char** argv) {
+  using namespace fsdyn::server;
+  ServerConfig cfg;
+  CLI::App app{"fsdynd: fluid-structure dynamics simulation server"};
+  app.set_config("--config", "", "Read options from a config file (key = value, same names as the flags)");
+  app.add_option("--db", cfg.db_path, "SQLite database file (default: $XDG_DATA_HOME/fsdyn/fsdyn.db)");
+  app.add_option("--host", cfg.host, "Address to listen on")->capture_default_str();
+  app.add_option("--grpc-port", cfg.grpc_port, "gRPC port (0 = any free port)")->capture_default_str()->check(CLI::Range(0, 65535));
+  app.add_option("--http-port", cfg.http_port, "HTTP/JSON port (0 = any free port, -1 = off)")->capture_default_str()->check(CLI::Range(-1, 65535));
+  app.add_option("--workers", cfg.workers, "Worker threads (0 = hardware threads)")->capture_default_str()->check(CLI::Range(0, 1024));
+  app.add_option("--token", cfg.token, "Bearer token required on every call (default: $FSDYN_TOKEN, or none)")->envname("FSDYN_TOKEN");
+  app.add_option("--artifact-dir", cfg.artifact_dir, "Folder for field output of runs (default: next to the database)");
+  double default_wall = 3600, max_wall = 86400;
+  app.add_option("--default-wall-time", default_wall, "Wall-time limit of a run that sets none, s")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--max-wall-time", max_wall, "Largest wall-time limit a run may ask for, s")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--max-queued", cfg.limits.max_queued, "Queued runs before CreateRun answers RESOURCE_EXHAUSTED")->capture_default_str();
+  app.add_option("--max-cells", cfg.limits.max_cells, "Grid cells or degrees of freedom of one run")->capture_default_str();
+  app.add_option("--max-steps", cfg.limits.max_steps, "Time steps of one run")->capture_default_str();
+  app.add_option("--max-samples", cfg.limits.max_samples, "Stored samples of one run")->capture_default_str();
+  app.add_option("--max-memory", cfg.limits.max_memory_bytes, "Estimated memory of one run, bytes")->capture_default_str();
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "debug, info, warn or error")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  LogLevel level;
+  if (!parse_log_level(log_level, &level)) {
+    std::cerr << "fsdynd: --log-level must be debug, info, warn or error\n";
+    return 2;
+  }
+  set_log_level(level);
+  cfg.default_wall_time = std::chrono::milliseconds(static_cast<int64_t>(default_wall * 1000));
+  cfg.limits.max_wall_time = std::chrono::milliseconds(static_cast<int64_t>(max_wall * 1000));
+
+  // SIGTERM and SIGINT are blocked in every thread (set before any starts) and taken by sigwait below.
+  std::signal(SIGPIPE, SIG_IGN);
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  ServerApp server(cfg);
+  std::string error;
+  if (!server.start(&error)) {
+    log_event(LogLevel::kError, "start_failed", {{"error", error}});
+    std::cerr << "fsdynd: " << error << "\n";
+    return 1;
+  }
+  std::printf("fsdynd ready grpc_port=%d http_port=%d\n", server.grpc_port(), server.http_port());
+  std::fflush(stdout);
+  int signal_number = 0;
+  sigwait(&stop_signals, &signal_number);
+  log_event(LogLevel::kInfo, "signal", {{"signal", signal_number == SIGTERM ? "SIGTERM" : "SIGINT"}});
+  server.shutdown();
+  return 0;
+}

@@ -1,0 +1,384 @@
+#include "server/run_service.h"
+
+#include <algorithm>
+#include <random>
+#include <thread>
+
+#include <google/protobuf/util/json_util.h>
+
+#include "examples/embedded_examples.h"
+#include "jobs/kinds.h"
+#include "server/decimate.h"
+#include "server/page_token.h"
+#include "server/run_convert.h"
+#include "server/run_filter.h"
+#include "server/spec_checks.h"
+#ifdef FSDYN_HAVE_RIG
+#include "jobs/rig_job.h"
+#endif
+
+namespace fsdyn::server {
+
+namespace {
+
+constexpr int kDefaultPageSize = 50;
+constexpr int kMaxPageSize = 1000;
+constexpr int64_t kStreamBatchSamples = 1 << 20;  // samples read from the store per stream batch
+
+std::string new_run_id() {
+  // 16 characters of [a-z0-9], random: URL-safe, unguessable enough for ids, unique in practice
+  // (62^16 space is not needed; 36^16 ~ 8e24).
+  static thread_local std::mt19937_64 rng{std::random_device{}() ^
+                                          (uint64_t)std::hash<std::thread::id>{}(std::this_thread::get_id())};
+  static const char* alphabet = "abcdefghijklmnopqrstuvwxyz0123456789";
+  std::string id(16, 'a');
+  for (auto& c : id) c = alphabet[rng() % 36];
+  return id;
+}
+
+const char* kind_name(const fsdyn::v1::RunSpec& spec) {
+  switch (spec.kind_case()) {
+    case fsdyn::v1::RunSpec::kRig: return "rig";
+    case fsdyn::v1::RunSpec::kSweep: return "sweep";
+    case fsdyn::v1::RunSpec::kFlex: return "flex";
+    case fsdyn::v1::RunSpec::kSlosh: return "slosh";
+    case fsdyn::v1::RunSpec::kSwim: return "swim";
+    default: return "";
+  }
+}
+
+bool valid_label_key(const std::string& k) {
+  if (k.empty() || k.size() > 63) return false;
+  return std::all_of(k.begin(), k.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.'; });
+}
+
+ApiResult<fsdyn::v1::Run> load_run(storage::Store& store, const std::string& name) {
+  const std::string id = run_id_of(name);
+  if (id.empty()) return ApiError::invalid_argument("id: must be set", {{"id", "must be set"}});
+  auto rec = store.get_run(id);
+  if (!rec) return ApiError::not_found(id);
+  return to_api_run(*rec, store.channels(id));
+}
+
+}  // namespace
+
+std::string run_id_of(const std::string& name) { return name.rfind("runs/", 0) == 0 ? name.substr(5) : name; }
+
+RunService::RunService(storage::Store& store, LocalExecutor& executor, ServerLimits limits)
+    : store_(store), executor_(executor), limits_(limits) {}
+
+std::optional<ApiError> RunService::validate_spec(const fsdyn::v1::RunSpec& spec, std::vector<FieldViolation>* violations,
+                                                  const fsdyn::v1::CreateRunRequest& request) {
+  FieldViolations out;
+  if (spec.kind_case() == fsdyn::v1::RunSpec::KIND_NOT_SET) {
+    out.add("spec", "must set exactly one job kind: rig, sweep, flex, slosh or swim");
+  }
+  for (const auto& [k, v] : request.labels()) {
+    if (!valid_label_key(k)) out.add("labels[" + k + "]", "label keys are 1-63 characters of [a-z0-9_.-]");
+    if (v.size() > 255) out.add("labels[" + k + "]", "label values are at most 255 characters");
+  }
+  if (request.priority() < -1000 || request.priority() > 1000) out.add("priority", "must be in [-1000, 1000]");
+  if (request.max_wall_time().seconds() < 0 || request.max_wall_time().nanos() < 0)
+    out.add("max_wall_time", "must be >= 0");
+  check_all_numbers_finite(spec, out);
+  const jobs::JobKind* kind = nullptr;
+  if (spec.kind_case() != fsdyn::v1::RunSpec::KIND_NOT_SET) {
+    kind = jobs::find_job_kind(spec.kind_case());
+    if (!kind) out.add(kind_name(spec), "job kind '" + std::string(kind_name(spec)) + "' is not available in this server build");
+  }
+  if (kind && out.empty()) {
+    try {
+      kind->validate(spec, out);
+    } catch (const std::exception& ex) {
+      out.add(kind_name(spec), std::string("validation failed: ") + ex.what());
+    }
+  }
+  if (!out.empty()) {
+    *violations = out.list();
+    return std::nullopt;
+  }
+  const jobs::ResourceEstimate est = kind->estimate(spec);
+  auto over = [](double v, double limit) { return limit > 0 && v > limit; };
+  auto fmt = [](double v) { return FieldViolations::format(v); };
+  if (over(est.cells, limits_.max_cells))
+    return ApiError::resource_exhausted("max_cells", "run needs " + fmt(est.cells) + " cells, over the limit of " + fmt(limits_.max_cells), 413);
+  if (over(est.steps, limits_.max_steps))
+    return ApiError::resource_exhausted("max_steps", "run needs " + fmt(est.steps) + " steps, over the limit of " + fmt(limits_.max_steps), 413);
+  if (over(est.samples, limits_.max_samples))
+    return ApiError::resource_exhausted("max_samples", "run would record " + fmt(est.samples) + " samples, over the limit of " + fmt(limits_.max_samples), 413);
+  if (over(est.memory_bytes, limits_.max_memory_bytes))
+    return ApiError::resource_exhausted("max_memory_bytes", "run needs an estimated " + fmt(est.memory_bytes) + " bytes of memory, over the limit of " + fmt(limits_.max_memory_bytes), 413);
+  const int64_t wall_ms = request.max_wall_time().seconds() * 1000 + request.max_wall_time().nanos() / 1000000;
+  if (wall_ms > limits_.max_wall_time.count())
+    return ApiError::resource_exhausted("max_wall_time", "max_wall_time of " + std::to_string(wall_ms / 1000) + " s is over the server's limit of " + std::to_string(limits_.max_wall_time.count() / 1000) + " s", 413);
+  return std::nullopt;
+}
+
+ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunRequest& request) {
+  if (draining_) return ApiError::unavailable("server is shutting down; retry on another instance or later");
+  fsdyn::v1::RunSpec spec = request.spec();
+  if (!request.example().empty()) {
+    if (request.has_spec()) return ApiError::invalid_argument("set spec or example, not both", {{"example", "must be empty when spec is set"}});
+    const auto& all = examples::embedded_examples();
+    auto it = std::find_if(all.begin(), all.end(), [&](const auto& e) { return e.name == request.example(); });
+    if (it == all.end()) return ApiError::invalid_argument("unknown example", {{"example", "no built-in example named '" + request.example() + "' (see ListExamples)"}});
+    auto st = google::protobuf::util::JsonStringToMessage(std::string(it->json), &spec);
+    if (!st.ok()) return ApiError::internal("built-in example " + request.example() + " does not parse: " + std::string(st.message()));
+  }
+  std::vector<FieldViolation> violations;
+  if (auto err = validate_spec(spec, &violations, request)) {
+    ++counters_.runs_rejected;
+    return *err;
+  }
+  if (!violations.empty()) {
+    ++counters_.runs_rejected;
+    std::string msg = "the run spec has " + std::to_string(violations.size()) + " problem" + (violations.size() > 1 ? "s" : "") + ": ";
+    for (size_t i = 0; i < violations.size() && i < 3; ++i) msg += (i ? "; " : "") + violations[i].field + ": " + violations[i].description;
+    if (violations.size() > 3) msg += "; ...";
+    ApiError e = ApiError::invalid_argument(msg, violations);
+    e.reason = "INVALID_SPEC";
+    return e;
+  }
+
+  storage::RunRecord rec;
+  rec.id = new_run_id();
+  rec.kind = kind_name(spec);
+  rec.title = spec.title();
+  rec.spec = spec.SerializeAsString();
+  rec.request_id = request.request_id();
+  rec.owner = "local";
+  rec.labels = {request.labels().begin(), request.labels().end()};
+  rec.priority = request.priority();
+  rec.state = storage::RunState::kQueued;
+  rec.create_time = now_micros();
+  rec.max_wall_time_ms = request.max_wall_time().seconds() * 1000 + request.max_wall_time().nanos() / 1000000;
+  if (request.validate_only()) {
+    rec.id.clear();
+    return to_api_run(rec, {});
+  }
+  if (store_.queued_count() >= limits_.max_queued)
+    return ApiError::resource_exhausted("max_queued", "the queue holds " + std::to_string(limits_.max_queued) + " runs, its limit; retry later", 429);
+  std::optional<storage::RunRecord> existing;
+  auto st = store_.insert_run(rec, &existing);
+  if (!st.ok()) return ApiError::internal("could not store the run: " + st.message);
+  if (existing) return to_api_run(*existing, store_.channels(existing->id));
+  ++counters_.runs_created;
+  executor_.wake();
+  return to_api_run(rec, {});
+}
+
+ApiResult<fsdyn::v1::Run> RunService::get_run(const fsdyn::v1::GetRunRequest& request) { return load_run(store_, request.id()); }
+
+ApiResult<fsdyn::v1::ListRunsResponse> RunService::list_runs(const fsdyn::v1::ListRunsRequest& request) {
+  if (request.page_size() < 0) return ApiError::invalid_argument("page_size must be >= 0", {{"page_size", "must be >= 0"}});
+  storage::RunQuery q;
+  q.limit = request.page_size() == 0 ? kDefaultPageSize : std::min(request.page_size(), kMaxPageSize);
+  if (auto e = parse_run_filter(request.filter(), &q); !e.empty()) return ApiError::invalid_argument("filter: " + e, {{"filter", e}});
+  if (auto e = parse_run_order(request.order_by(), &q); !e.empty()) return ApiError::invalid_argument("order_by: " + e, {{"order_by", e}});
+  const std::string query_key = request.filter() + "|" + request.order_by();
+  if (!request.page_token().empty()) {
+    int64_t offset = 0;
+    if (!decode_page_token(request.page_token(), query_key, &offset))
+      return ApiError::invalid_argument("page_token is invalid or was made for another filter/order_by",
+                                        {{"page_token", "invalid, or the filter or order_by changed"}});
+    q.offset = offset;
+  }
+  storage::RunPage page = store_.list_runs(q);
+  fsdyn::v1::ListRunsResponse resp;
+  for (const auto& r : page.runs) *resp.add_runs() = to_api_run(r, store_.channels(r.id));
+  resp.set_total_size(static_cast<int32_t>(page.total));
+  const int64_t next = q.offset + static_cast<int64_t>(page.runs.size());
+  if (next < page.total && !page.runs.empty()) resp.set_next_page_token(encode_page_token(query_key, next));
+  return resp;
+}
+
+ApiResult<fsdyn::v1::Run> RunService::cancel_run(const fsdyn::v1::CancelRunRequest& request) {
+  const std::string id = run_id_of(request.id());
+  storage::RunRecord after;
+  auto st = store_.request_cancel(id, &after);
+  if (st.code == storage::Status::Code::kNotFound) return ApiError::not_found(id);
+  if (st.code == storage::Status::Code::kFailedPrecondition)
+    return ApiError::failed_precondition("run " + id + " has already ended (" + st.message + "); only QUEUED or RUNNING runs can be cancelled", "RUN_ALREADY_ENDED");
+  if (!st.ok()) return ApiError::internal(st.message);
+  executor_.cancel(id);
+  return load_run(store_, id);
+}
+
+ApiResult<fsdyn::v1::DeleteRunResponse> RunService::delete_run(const fsdyn::v1::DeleteRunRequest& request) {
+  const std::string id = run_id_of(request.id());
+  auto st = store_.delete_run(id);
+  if (st.code == storage::Status::Code::kNotFound) return ApiError::not_found(id);
+  if (st.code == storage::Status::Code::kFailedPrecondition)
+    return ApiError::failed_precondition("run " + id + " is running; cancel it first", "RUN_IS_RUNNING");
+  if (!st.ok()) return ApiError::internal(st.message);
+  return fsdyn::v1::DeleteRunResponse{};
+}
+
+ApiResult<fsdyn::v1::Run> RunService::wait_run(const fsdyn::v1::WaitRunRequest& request, std::chrono::steady_clock::time_point deadline) {
+  const std::string id = run_id_of(request.id());
+  auto timeout = std::chrono::seconds(request.timeout().seconds()) + std::chrono::nanoseconds(request.timeout().nanos());
+  if (timeout < std::chrono::nanoseconds(0)) return ApiError::invalid_argument("timeout must be >= 0", {{"timeout", "must be >= 0"}});
+  if (timeout > std::chrono::minutes(10)) timeout = std::chrono::minutes(10);
+  const auto until = std::min(deadline, std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(timeout));
+  while (true) {
+    auto rec = store_.get_run(id);
+    if (!rec) return ApiError::not_found(id);
+    if (storage::is_terminal(rec->state) || std::chrono::steady_clock::now() >= until || draining_)
+      return to_api_run(*rec, store_.channels(id));
+    store_.wait_for_change(id, INT64_MAX, std::min(until, std::chrono::steady_clock::now() + std::chrono::milliseconds(500)));
+  }
+}
+
+std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunResultsRequest& request,
+                                                   const std::function<bool(const fsdyn::v1::ResultChunk&)>& emit,
+                                                   const std::function<bool()>& cancelled) {
+  const std::string id = run_id_of(request.id());
+  auto rec = store_.get_run(id);
+  if (!rec) return ApiError::not_found(id);
+  if (request.after_seq() < 0) return ApiError::invalid_argument("after_seq must be >= 0", {{"after_seq", "must be >= 0"}});
+  int64_t seq = request.after_seq();
+  std::vector<storage::ChannelRecord> channels;
+  std::vector<int> filter;
+  bool filter_resolved = request.channels().empty();
+  auto resolve = [&]() -> std::optional<ApiError> {
+    channels = store_.channels(id);
+    if (filter_resolved || channels.empty()) return std::nullopt;
+    std::vector<FieldViolation> bad;
+    for (int i = 0; i < request.channels_size(); ++i) {
+      auto it = std::find_if(channels.begin(), channels.end(), [&](const auto& c) { return c.name == request.channels(i); });
+      if (it == channels.end()) bad.push_back({"channels[" + std::to_string(i) + "]", "run has no channel '" + request.channels(i) + "'"});
+      else filter.push_back(static_cast<int>(it - channels.begin()));
+    }
+    if (!bad.empty()) return ApiError::invalid_argument("unknown channel", bad);
+    filter_resolved = true;
+    return std::nullopt;
+  };
+  if (auto e = resolve()) return e;
+  auto last_sent = std::chrono::steady_clock::now();
+  while (!cancelled()) {
+    // Read the run before its chunks: if it was terminal then, every chunk was already committed, and an
+    // empty read means there is nothing more to send up to pre->last_seq.
+    auto pre = store_.get_run(id);
+    if (!pre) return std::nullopt;  // deleted while streaming
+    if (channels.empty() || !filter_resolved) {
+      if (auto e = resolve()) return e;
+    }
+    if (!channels.empty() && filter_resolved) {
+      auto chunks = store_.read_chunks(id, seq, filter, kStreamBatchSamples);
+      for (auto& c : chunks) {
+        fsdyn::v1::ResultChunk msg;
+        msg.set_seq(c.seq);
+        if (c.channel_index >= 0 && c.channel_index < static_cast<int>(channels.size())) {
+          msg.set_channel(channels[c.channel_index].name);
+          msg.set_unit(channels[c.channel_index].unit);
+        }
+        msg.mutable_t()->Assign(c.t.begin(), c.t.end());
+        msg.mutable_values()->Assign(c.v.begin(), c.v.end());
+        counters_.samples_streamed += static_cast<int64_t>(c.v.size());
+        if (!emit(msg)) return std::nullopt;
+        seq = c.seq;
+        last_sent = std::chrono::steady_clock::now();
+      }
+      if (!chunks.empty()) continue;
+      seq = std::max(seq, pre->last_seq);  // chunks up to there exist but are filtered out
+    }
+    if (storage::is_terminal(pre->state) && pre->last_seq <= seq) {
+      fsdyn::v1::ResultChunk last;
+      last.set_seq(seq);
+      *last.mutable_run() = to_api_run(*pre, store_.channels(id));
+      emit(last);
+      return std::nullopt;
+    }
+    if (draining_) return std::nullopt;
+    if (std::chrono::steady_clock::now() - last_sent >= std::chrono::milliseconds(900)) {
+      fsdyn::v1::ResultChunk beat;
+      beat.set_seq(seq);
+      auto* p = beat.mutable_progress();
+      p->set_sim_time(pre->progress.sim_time);
+      p->set_fraction(pre->progress.fraction);
+      p->set_step(pre->progress.step);
+      if (pre->progress.eta_seconds >= 0) p->mutable_eta()->set_seconds(static_cast<int64_t>(pre->progress.eta_seconds));
+      if (!emit(beat)) return std::nullopt;
+      last_sent = std::chrono::steady_clock::now();
+    }
+    store_.wait_for_change(id, seq, std::chrono::steady_clock::now() + std::chrono::milliseconds(250));
+  }
+  return std::nullopt;
+}
+
+ApiResult<fsdyn::v1::TimeHistory> RunService::read_time_history(const fsdyn::v1::ReadTimeHistoryRequest& request) {
+  const std::string id = run_id_of(request.id());
+  auto rec = store_.get_run(id);
+  if (!rec) return ApiError::not_found(id);
+  if (request.max_points() < 0) return ApiError::invalid_argument("max_points must be >= 0", {{"max_points", "must be >= 0"}});
+  const double t0 = request.has_t0() ? request.t0() : -std::numeric_limits<double>::infinity();
+  const double t1 = request.has_t1() ? request.t1() : std::numeric_limits<double>::infinity();
+  if (t0 > t1) return ApiError::invalid_argument("t0 must be <= t1", {{"t0", "must be <= t1"}});
+  const auto channels = store_.channels(id);
+  std::vector<int> wanted;
+  std::vector<FieldViolation> bad;
+  if (request.channels().empty()) {
+    for (size_t i = 0; i < channels.size(); ++i) wanted.push_back(static_cast<int>(i));
+  } else {
+    for (int i = 0; i < request.channels_size(); ++i) {
+      auto it = std::find_if(channels.begin(), channels.end(), [&](const auto& c) { return c.name == request.channels(i); });
+      if (it == channels.end()) bad.push_back({"channels[" + std::to_string(i) + "]", "run has no channel '" + request.channels(i) + "'"});
+      else wanted.push_back(static_cast<int>(it - channels.begin()));
+    }
+  }
+  if (!bad.empty()) return ApiError::invalid_argument("unknown channel", bad);
+  fsdyn::v1::TimeHistory out;
+  out.set_run_id(id);
+  int64_t total = 0;
+  for (int idx : wanted) {
+    std::vector<double> t, v;
+    auto st = store_.read_series(id, idx, t0, t1, &t, &v);
+    if (!st.ok()) return st.code == storage::Status::Code::kDataLoss ? ApiError::data_loss(st.message) : ApiError::internal(st.message);
+    auto* s = out.add_series();
+    s->set_channel(channels[idx].name);
+    s->set_unit(channels[idx].unit);
+    s->set_samples_in_range(static_cast<int64_t>(t.size()));
+    if (request.max_points() > 0) s->set_decimated(decimate_min_max(&t, &v, static_cast<size_t>(request.max_points())));
+    total += static_cast<int64_t>(t.size());
+    if (total > limits_.max_history_points)
+      return ApiError::resource_exhausted("max_history_points", "response would hold more than " + std::to_string(limits_.max_history_points) + " samples; narrow the time range, pick channels, or set max_points", 413);
+    s->mutable_t()->Assign(t.begin(), t.end());
+    s->mutable_values()->Assign(v.begin(), v.end());
+  }
+  return out;
+}
+
+ApiResult<fsdyn::v1::ListExamplesResponse> RunService::list_examples(const fsdyn::v1::ListExamplesRequest&) {
+  fsdyn::v1::ListExamplesResponse resp;
+  for (const auto& e : examples::embedded_examples()) {
+    fsdyn::v1::RunSpec spec;
+    if (!google::protobuf::util::JsonStringToMessage(std::string(e.json), &spec).ok()) continue;
+    auto* ex = resp.add_examples();
+    ex->set_name(std::string(e.name));
+    ex->set_kind(kind_name(spec));
+    ex->set_title(spec.title());
+    *ex->mutable_spec() = std::move(spec);
+  }
+  return resp;
+}
+
+ApiResult<fsdyn::v1::RigStabilityReport> RunService::analyze_rig_stability(const fsdyn::v1::AnalyzeRigStabilityRequest& request) {
+#ifdef FSDYN_HAVE_RIG
+  FieldViolations pre("rig");
+  check_all_numbers_finite(request.rig(), pre);
+  if (!pre.empty()) return ApiError::invalid_argument("the rig spec has non-finite numbers", pre.list());
+  fsdyn::v1::RigStabilityReport report;
+  FieldViolations v = jobs::analyze_rig_stability(request.rig(), &report);
+  if (!v.empty()) return ApiError::invalid_argument("the rig spec is invalid", v.list());
+  return report;
+#else
+  (void)request;
+  ApiError e;
+  e.code = grpc::StatusCode::UNIMPLEMENTED;
+  e.message = "this server was built without the rig solver";
+  e.reason = "KIND_NOT_BUILT";
+  return e;
+#endif
+}
+
+}  // namespace fsdyn::server

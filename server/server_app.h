@@ -1,0 +1,62 @@
+// ServerApp is a whole fsdynd: store, worker pool, RunService, the gRPC server (with health checking and
+// reflection) and the HTTP/JSON gateway, started and stopped together. main() builds one from flags; tests
+// can build one in-process.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "server/executor.h"
+#include "server/http_gateway.h"
+#include "server/run_service.h"
+#include "storage/store.h"
+
+namespace grpc {
+class Server;
+class Service;
+}
+
+namespace fsdyn::server {
+
+struct ServerConfig {
+  std::string db_path;          // empty = storage::default_database_path()
+  std::string host = "127.0.0.1";
+  int grpc_port = 7450;         // 0 = any free port
+  int http_port = 7451;         // 0 = any free port; -1 = no HTTP gateway
+  int workers = 0;              // 0 = hardware threads
+  std::string token;            // bearer token; empty = no auth
+  std::string artifact_dir;     // field files of runs; empty = next to the database
+  ServerLimits limits;
+  std::chrono::milliseconds default_wall_time{std::chrono::hours(1)};
+  size_t max_message_bytes = 64 << 20;  // gRPC receive limit for requests
+};
+
+class ServerApp {
+ public:
+  explicit ServerApp(ServerConfig config);
+  ~ServerApp();
+
+  // Opens the store, requeues interrupted runs, starts workers and both transports. On failure returns false
+  // with *error set.
+  bool start(std::string* error);
+  int grpc_port() const { return grpc_port_; }
+  int http_port() const { return http_port_; }
+
+  // Graceful drain (SIGTERM): health NOT_SERVING, refuse new runs, end streams, stop and requeue running
+  // runs, then stop the transports and close the store.
+  void shutdown();
+
+ private:
+  ServerConfig config_;
+  std::unique_ptr<storage::Store> store_;
+  std::unique_ptr<LocalExecutor> executor_;
+  std::unique_ptr<RunService> service_;
+  std::unique_ptr<grpc::Server> grpc_server_;
+  std::unique_ptr<HttpGateway> http_;
+  std::vector<std::unique_ptr<grpc::Service>> grpc_services_;
+  int grpc_port_ = -1;
+  int http_port_ = -1;
+  bool stopped_ = false;
+};
+
+}  // namespace fsdyn::server
