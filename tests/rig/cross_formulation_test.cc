@@ -3,6 +3,7 @@
 // IC, lambda1, lambda2, theta1, phi1 and beta agree to 1e-7 rad.
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -82,7 +83,9 @@ TEST(RigCrossFormulation, TrajectoriesAgreeOverTenSeconds) {
                       std::abs(beta - prod->ctx.value("beta", k))});
     }
     EXPECT_LT(err, 1e-7) << (three_s ? "3S" : "S2");
-    RecordProperty(three_s ? "max_diff_3S" : "max_diff_S2", std::to_string(err));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3e", err);
+    RecordProperty(three_s ? "max_diff_3S" : "max_diff_S2", buf);
   }
 }
 

@@ -372,6 +372,31 @@ TEST(RigUnits, K8SiRunEqualsUsRun) {
               1e-10 * std::abs(rs->ctx.series("jacobi").back()));
 }
 
+// Maximum of beta in each 5-s window of a 40-s run sampled at 20 Hz.
+std::vector<double> beta_envelope(const RigParams& p0) {
+  RigParams p = p0;
+  p.end_time = 40;
+  p.sample_rate = 20;
+  const auto r = test::run(p);
+  EXPECT_EQ(r->outcome.status, SolverStatus::kCompleted);
+  const auto beta = r->ctx.series("beta");
+  std::vector<double> env(8, 0.0);
+  for (std::size_t i = 0; i < beta.size(); ++i) env[std::min<std::size_t>(i / 100, 7)] = std::max(env[std::min<std::size_t>(i / 100, 7)], beta[i]);
+  return env;
+}
+
+// CAMS-style runs without damping (spec 6.5): no secular trend, last/first envelope within 0.8-1.25
+// (spec's oracle: 0.97-1.04).
+TEST(RigScenario, CamsUndampedHasNoTrend) {
+  for (bool three : {false, true}) {
+    RigParams p = test::cams_run(three);
+    p.damping = Damping{};
+    const auto env = beta_envelope(p);
+    EXPECT_GT(env.back() / env.front(), 0.8) << (three ? "3S" : "1S");
+    EXPECT_LT(env.back() / env.front(), 1.25) << (three ? "3S" : "1S");
+  }
+}
+
 // CAMS-style runs (spec 6.5): 1S decays, 3S grows; envelope of beta in 5-s windows over 40 s.
 TEST(RigScenario, CamsMaxAxisDecaysMinAxisGrows) {
   for (bool three : {false, true}) {

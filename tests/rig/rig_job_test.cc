@@ -61,12 +61,8 @@ TEST(RigJob, EveryExampleValidatesAndRuns) {
     MemoryContext ctx;
     const SolverOutcome out = kind->run(spec, ctx);
     EXPECT_GT(ctx.sample_count(), 0u) << e.name;
-    // Completed, or ended by one of the documented events of an unstable case.
-    const bool ok = out.status == SolverStatus::kCompleted ||
-                    (out.status == SolverStatus::kFailed &&
-                     (out.reason == "COLLAR_CONTACT" || out.reason == "PENDULUM_CHART_SINGULAR" ||
-                      out.reason == "JOINT_CHART_SINGULAR"));
-    EXPECT_TRUE(ok) << e.name << ": " << out.reason << " " << out.message;
+    // The case files are chosen to end before any collar stop or chart limit (docs/rig.md "Examples").
+    EXPECT_EQ(out.status, SolverStatus::kCompleted) << e.name << ": " << out.reason << " " << out.message;
   }
   EXPECT_GE(n, 17);
 }

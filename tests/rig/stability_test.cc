@@ -122,6 +122,13 @@ TEST(RigLinear, L6HessianIndex) {
   EXPECT_GT(s3.hessian_eigenvalues[0], 0);
   EXPECT_LT(s3.hessian_eigenvalues[0], 1e-3);
   EXPECT_NEAR(analyze_stability(test::s_run(3, 0.0)).hessian_eigenvalues[0], 0.056, 1e-3);
+  // Smallest eigenvalues listed by the spec (5.6): S2 0.457, S4 0.501, S3 1.9e-4, 1S 9.04; 3S -154.6, -152.5.
+  EXPECT_NEAR(analyze_stability(test::s_run(2)).hessian_eigenvalues[0], 0.457, 1e-3);
+  EXPECT_NEAR(analyze_stability(test::s_run(4)).hessian_eigenvalues[0], 0.501, 1e-3);
+  EXPECT_NEAR(s3.hessian_eigenvalues[0], 1.9e-4, 0.1e-4);
+  EXPECT_NEAR(analyze_stability(test::cams_run(false)).hessian_eigenvalues[0], 9.04, 1e-2);
+  EXPECT_NEAR(s3s.hessian_eigenvalues[0], -154.6, 0.1);
+  EXPECT_NEAR(s3s.hessian_eigenvalues[1], -152.5, 0.1);
 }
 
 // R1: the seed's rules with its tabulated steady-state inertias: Eq. 15 threshold 0.01145; Eq. 11 0.00806
