@@ -9,7 +9,7 @@ namespace fsdyn::jobs::rig_spec {
 
 namespace {
 
-bool is_us(const fsdyn::v1::RigSpec& s) { return s.units() == fsdyn::v1::UNIT_SYSTEM_US; }
+bool is_us(const fsdyn::v1::RigSpec& s) { return s.units() == fsdyn::v1::RigSpec::US; }
 
 bool all_positive(std::initializer_list<double> v) {
   for (double x : v)
@@ -25,7 +25,7 @@ double standard_gravity_si(const fsdyn::v1::RigSpec& spec) {
 
 void to_params(const fsdyn::v1::RigSpec& s, FieldViolations& v, fsdyn::rig::RigParams* out) {
   using fsdyn::rig::RigParams;
-  if (!fsdyn::v1::UnitSystem_IsValid(s.units())) v.add("units", "unknown unit system " + std::to_string(s.units()));
+  if (!fsdyn::v1::RigSpec::Units_IsValid(s.units())) v.add("units", "unknown unit system " + std::to_string(s.units()));
   const bool us = is_us(s);
   const double m = us ? kSlug : 1, len = us ? kFoot : 1, inertia = us ? kSlugFt2 : 1, damp = us ? kFtLbfS : 1;
   RigParams p;
@@ -63,9 +63,9 @@ void to_params(const fsdyn::v1::RigSpec& s, FieldViolations& v, fsdyn::rig::RigP
   p.sample_rate = s.sample_rate() != 0 ? s.sample_rate() : 100;
   p.end_time = s.end_time() != 0 ? s.end_time() : 10;
   p.collar_limit = s.collar().limit() != 0 ? s.collar().limit() : 0.2;
-  if (!fsdyn::v1::CollarAction_IsValid(s.collar().action()))
+  if (!fsdyn::v1::RigCollar::Action_IsValid(s.collar().action()))
     v.add("collar.action", "unknown collar action " + std::to_string(s.collar().action()));
-  p.collar_action = s.collar().action() == fsdyn::v1::COLLAR_ACTION_STOP ? fsdyn::rig::CollarAction::kStop
+  p.collar_action = s.collar().action() == fsdyn::v1::RigCollar::STOP ? fsdyn::rig::CollarAction::kStop
                                                                           : fsdyn::rig::CollarAction::kRecord;
 
   const double g_balance = standard_gravity_si(s);
@@ -115,8 +115,8 @@ void to_params(const fsdyn::v1::RigSpec& s, FieldViolations& v, fsdyn::rig::RigP
   *out = p;
 }
 
-double sweep_parameter_factor(const std::string& name, fsdyn::v1::UnitSystem units) {
-  if (units != fsdyn::v1::UNIT_SYSTEM_US) return 1;
+double sweep_parameter_factor(const std::string& name, fsdyn::v1::RigSpec::Units units) {
+  if (units != fsdyn::v1::RigSpec::US) return 1;
   if (name == "upper.mass" || name == "pendulum.mass") return kSlug;
   if (name.rfind("upper.inertia.", 0) == 0) return kSlugFt2;
   if (name == "upper.cg_height" || name == "tanks.hinge_radius" || name == "tanks.hinge_height" ||

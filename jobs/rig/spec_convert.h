@@ -26,7 +26,7 @@ void to_params(const fsdyn::v1::RigSpec& spec, FieldViolations& v, fsdyn::rig::R
 double standard_gravity_si(const fsdyn::v1::RigSpec& spec);
 
 // SI factor of a sweep parameter given in the spec's unit system (1 for angles, rates and unknown names).
-double sweep_parameter_factor(const std::string& name, fsdyn::v1::UnitSystem units);
+double sweep_parameter_factor(const std::string& name, fsdyn::v1::RigSpec::Units units);
 
 // Fills *out from a SweepSpec (base converted to SI, axis values converted with the base's units);
 // paths relative to the SweepSpec ("base.upper.mass", "axes[0].count").

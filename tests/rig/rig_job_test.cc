@@ -104,7 +104,7 @@ TEST(RigJob, UsAndSiSpecsAgree) {
   us.mutable_rig()->mutable_upper()->set_cg_height(0.07600420268);
   fsdyn::v1::RunSpec si = us;
   auto* r = si.mutable_rig();
-  r->set_units(fsdyn::v1::UNIT_SYSTEM_SI);
+  r->set_units(fsdyn::v1::RigSpec::SI);
   using namespace rig_spec;
   r->mutable_upper()->set_mass(us.rig().upper().mass() * kSlug);
   r->mutable_upper()->set_cg_height(0.07600420268 * kFoot);
@@ -117,8 +117,8 @@ TEST(RigJob, UsAndSiSpecsAgree) {
   r->mutable_pendulum()->set_mass(0.0354 * kSlug);
   r->mutable_pendulum()->set_length(0.1625 * kFoot);
   r->set_gravity(32.174 * kFoot);
-  for (auto set : {&fsdyn::v1::Damping::set_theta1, &fsdyn::v1::Damping::set_phi1, &fsdyn::v1::Damping::set_theta2,
-                   &fsdyn::v1::Damping::set_phi2})
+  for (auto set : {&fsdyn::v1::RigDamping::set_theta1, &fsdyn::v1::RigDamping::set_phi1, &fsdyn::v1::RigDamping::set_theta2,
+                   &fsdyn::v1::RigDamping::set_phi2})
     (r->mutable_damping()->*set)(0.002 * kFtLbfS);
   MemoryContext cu, cs;
   rig_job_kind().run(us, cu);
