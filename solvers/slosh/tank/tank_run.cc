@@ -20,6 +20,15 @@ SloshParams make_tank_params(const TankRunSpec& s) {
   p.fill.level = s.shape.fill_height(s.fill_fraction);
   p.fill.wave_amplitude = s.initial_wave_amplitude;
   p.fill.wave_mode = 1;
+  // The exact liquid fraction of the open volume for a flat surface (initial_state.h); the solver's own
+  // level fill counts the full cell, which differs in cut cells.
+  if (s.initial_wave_amplitude == 0)
+    p.initial_volume_fraction = flat_fill_liquid_fraction(s.shape, *p.geometry, s.fill_fraction);
+  // Impulsive spin-up: the liquid at rest in the inertial frame, v = -Omega x r (spec 1.8).
+  if (s.spin_up.kind == SpinUpSpec::Kind::kImpulsive) {
+    const SpinUpSpec spin = s.spin_up;
+    p.initial_velocity = [spin](const Vec3& x) { return initial_relative_velocity(spin, x); };
+  }
   p.motion = spin_up_motion(s.spin_up, s.end_time);
   p.end_time = s.end_time;
   p.cfl = s.cfl;
@@ -28,33 +37,10 @@ SloshParams make_tank_params(const TankRunSpec& s) {
   return p;
 }
 
-namespace {
-
-// Impulsive spin-up: the liquid at rest in the inertial frame, v = -Omega x r on every open face.
-void set_impulsive_velocity(const TankRunSpec& s, SloshSolver& solver) {
-  const FlowGrid& g = solver.grid();
-  for (int d = 0; d < g.dim(); ++d) {
-    std::vector<double>& u = solver.mutable_velocity(d);
-    for (int k = 0; k < g.fn(d, 2); ++k)
-      for (int j = 0; j < g.fn(d, 1); ++j)
-        for (int i = 0; i < g.fn(d, 0); ++i) {
-          const std::size_t f = g.face(d, i, j, k);
-          if (!g.active_face(d, f)) continue;
-          const int id[3] = {i, j, k};
-          Point3 x;
-          for (int e = 0; e < 3; ++e) x[e] = e == d ? g.xf(e, id[e]) : g.xc(e, id[e]);
-          u[f] = initial_relative_velocity(s.spin_up, x)[d];
-        }
-  }
-}
-
-}  // namespace
-
 SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
   const auto wall0 = std::chrono::steady_clock::now();
   const SloshParams params = make_tank_params(s);
   SloshSolver solver(params);
-  if (s.spin_up.kind == SpinUpSpec::Kind::kImpulsive) set_impulsive_velocity(s, solver);
   const CutCellGeometry& geo = *params.geometry;
   const ContainerMotion motion(params.motion);
   const bool sphere = s.shape.kind() == TankKind::kSphere;

@@ -46,7 +46,8 @@ struct TankRunSpec {
   std::vector<TankSensor> sensors;
 };
 
-// The flow solver's parameters for this run (without the impulsive initial velocity, set in run_tank).
+// The flow solver's parameters for this run, with its initial state (exact flat fill in the cut cells,
+// the impulsive spin-up's relative velocity).
 SloshParams make_tank_params(const TankRunSpec& spec);
 
 SolverOutcome run_tank(const TankRunSpec& spec, SolverContext& ctx);
