@@ -12,11 +12,18 @@ target_compile_definitions(slosh_validation_test PRIVATE FSDYN_SHARED_DIR="${PRO
 fsdyn_slosh_test(slosh_long_test long long_test.cc)
 target_compile_definitions(slosh_long_test PRIVATE FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
-if(TARGET fsdyn_jobs)
-  fsdyn_slosh_test(slosh_job_test unit job_test.cc)
-  target_link_libraries(slosh_job_test PRIVATE fsdyn_jobs)
-  target_compile_definitions(slosh_job_test PRIVATE FSDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/slosh")
-endif()
+# The job-adapter test needs fsdyn_jobs, which the top level adds after the solver directories: define it
+# at the end of the top-level configure (deferred), and only if(TARGET fsdyn_jobs).
+function(fsdyn_slosh_job_test)
+  if(TARGET fsdyn_jobs)
+    add_executable(slosh_job_test ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/job_test.cc)
+    target_link_libraries(slosh_job_test PRIVATE fsdyn_jobs fsdyn_slosh GTest::gtest_main)
+    target_compile_definitions(slosh_job_test PRIVATE
+      FSDYN_EXAMPLES_DIR="${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../../examples/slosh")
+    gtest_discover_tests(slosh_job_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL fsdyn_slosh_job_test)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tank/CMakeLists.txt)
   add_subdirectory(tank)
