@@ -1,0 +1,6 @@
+# Benchmarks of the sloshing solver (issue 5 "Speed"): executables printing their figures and the ratio to
+# their anchor. Not part of `make test`.
+add_executable(slosh_dam_break_bench dam_break_bench.cc)
+target_link_libraries(slosh_dam_break_bench PRIVATE fsdyn_slosh)
+target_include_directories(slosh_dam_break_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(slosh_dam_break_bench PRIVATE FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

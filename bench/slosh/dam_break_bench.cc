@@ -1,0 +1,97 @@
+// Dam-break benchmark of issue 5: column a x 2a (a = 0.146 m) in a 4a x 4a box, water/air, no obstacle,
+// N x N cells (default 160), to T = t sqrt(2 g / a) = 3. Prints microseconds per cell per step, the wall time
+// with 1 and 2 threads and the speed-up, and the surge front Z = x/a at the Martin & Moyce T points.
+//
+// Anchor: OpenFOAM interFoam v1912 (Debian `openfoam`) on the same 160^2 obstacle-free case, measured on a
+// 2-core machine of this kind: 377 steps to t = 0.35 s, 53 s wall, 4.9 us/cell/step
+// (../shared/specs/openfoam-baseline.md 3.5). When `interFoam` is on the PATH the protocol of 3.4 should be
+// run beside this benchmark; otherwise the recorded anchor is used, prorated to T = 3 (t = 0.2588 s) by its
+// step count. Usage: slosh_dam_break_bench [N] [threads...]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "solvers/slosh/slosh_solver.h"
+
+using namespace fsdyn::slosh;
+
+namespace {
+
+SloshParams dam(int n, int threads) {
+  const double a = 0.146;
+  SloshParams p;
+  p.box.nx = p.box.ny = n;
+  p.box.nz = 1;
+  p.box.dx = p.box.dy = 4 * a / n;
+  p.box.dz = 1;
+  p.liquid = {998, 1e-3};
+  p.gas = {1.2, 1.8e-5};
+  p.fill.kind = Fill::Kind::kBlocks;
+  p.fill.blocks = {LiquidBlock{{0, 0, -1}, {a, 2 * a, 1}}};
+  p.motion.gravity = {0, -9.81, 0};
+  p.cfl = 0.45;
+  p.threads = threads;
+  return p;
+}
+
+double front(const SloshSolver& s, double a) {
+  double len = 0;
+  for (int i = 0; i < s.grid().n(0); ++i) len += s.volume_fraction()[s.grid().cell(i, 0, 0)] * s.grid().h(0);
+  return len / a;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 160;
+  std::vector<int> threads;
+  for (int i = 2; i < argc; ++i) threads.push_back(std::atoi(argv[i]));
+  if (threads.empty()) threads = {1, 2};
+  const double a = 0.146, ts = std::sqrt(2 * 9.81 / a), t_end = 3.0 / ts;
+  const double mm_T[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.82, 1.97, 2.20, 2.32, 2.50, 2.64, 2.82, 2.96};
+  double wall1 = 0;
+  for (int th : threads) {
+    SloshSolver s(dam(n, th));
+    std::vector<std::pair<double, double>> hist{{0, front(s, a)}};
+    const auto t0 = std::chrono::steady_clock::now();
+    long pit = 0;
+    while (s.time() < t_end - 1e-12) {
+      if (!s.step(t_end - s.time())) {
+        std::printf("run failed: %s\n", s.failure_message().c_str());
+        return 1;
+      }
+      pit += s.last_step().pressure_iterations;
+      hist.emplace_back(s.time() * ts, front(s, a));
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (th == threads.front()) wall1 = wall;
+    const double us = wall * 1e6 / (double(s.steps()) * n * n);
+    std::printf("fsdyn %dx%d threads %d: %ld steps, wall %.2f s, %.3f us/cell/step, %.1f MG-PCG its/step, "
+                "volume error %.2e, speed-up vs %d thread(s) %.2f\n",
+                n, n, th, long(s.steps()), wall, us, double(pit) / s.steps(), s.diagnostics().volume_error,
+                threads.front(), wall1 / wall);
+    if (th == threads.front()) {
+      std::printf("front Z at Martin & Moyce T:");
+      for (double T : mm_T) {
+        double z = hist.back().second;
+        for (std::size_t i = 1; i < hist.size(); ++i)
+          if (hist[i].first >= T) {
+            z = hist[i - 1].second + (hist[i].second - hist[i - 1].second) * (T - hist[i - 1].first) /
+                                         (hist[i].first - hist[i - 1].first);
+            break;
+          }
+        std::printf(" %.2f:%.3f", T, z);
+      }
+      std::printf("\n");
+      if (n == 160) {
+        const double anchor = 53.0 * 0.2588 / 0.35;  // recorded interFoam wall, prorated to T = 3
+        std::printf("anchor interFoam v1912 160x160 (recorded, openfoam-baseline.md 3.5, prorated to T = 3): "
+                    "%.1f s wall, 4.9 us/cell/step; ratio interFoam/fsdyn = %.2f\n", anchor, anchor / wall);
+      }
+    }
+  }
+  return 0;
+}
