@@ -98,11 +98,12 @@ JobKind rig_job_kind() {
     ResourceEstimate e;
     const double rows = std::floor(p.end_time * p.sample_rate) + 2;
     e.samples = rows * kRigChannels;
-    // DOPRI5 takes ~ (fastest frequency) * T * (1/rtol)^(1/5) / 30 steps on this model (measured: 20 s of S2
-    // at rtol 1e-10 is ~2e4 steps); the fastest frequency is the Mode-3 pendulum Omega sqrt((r + l) / l).
+    // DOPRI5 takes ~ (fastest frequency) * T * (1/rtol)^(1/5) / 8 steps on this model (measured: 20 s of S2
+    // at rtol 1e-10 is 10383 steps, bench/rig); the fastest frequency is the Mode-3 pendulum
+    // Omega sqrt((r + l) / l), plus the gravity pendulum sqrt(g / l).
     const double w = std::abs(p.spin.rate) * std::sqrt((p.hinge_radius + p.pendulum_length) / p.pendulum_length) +
                      std::sqrt(p.gravity / p.pendulum_length) + 1;
-    e.steps = w * p.end_time * std::pow(1.0 / p.rtol, 0.2) / 30;
+    e.steps = w * p.end_time * std::pow(1.0 / p.rtol, 0.2) / 8;
     e.memory_bytes = e.samples * 8 + 64e3;
     return e;
   };

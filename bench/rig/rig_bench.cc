@@ -1,7 +1,12 @@
 // Benchmarks of the rig solver against the issue-3 targets (specs/seed-rigid-pendulum.md 6.7): a 20-s S run
 // at rtol 1e-10 under 50 ms, linearisation + classification under 10 ms, a 100 x 100 sweep under 10 s. Each
-// benchmark reports its figure and `ratio_to_target` (< 1 meets the target).
+// benchmark reports its figure and `ratio_to_target` (< 1 meets the target): process CPU time per
+// iteration for the single-threaded ones (the machine is shared, so wall time overstates), wall time for the
+// multi-threaded sweep.
 #include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <ctime>
 
 #include "solvers/common/memory_context.h"
 #include "solvers/rig/equilibrium.h"
@@ -40,21 +45,27 @@ RigParams s2() {
 void BM_SRun20s(benchmark::State& state) {
   const RigParams p = s2();
   int64_t steps = 0;
+  const std::clock_t c0 = std::clock();
   for (auto _ : state) {
     fsdyn::MemoryContext ctx;
     const auto out = run_rig(p, ctx);
     steps = out.step;
     benchmark::DoNotOptimize(ctx.sample_count());
   }
+  const double cpu_ms = 1e3 * (std::clock() - c0) / CLOCKS_PER_SEC / state.iterations();
   state.counters["steps"] = static_cast<double>(steps);
-  state.counters["target_ms"] = 50;
+  state.counters["cpu_ms"] = cpu_ms;
+  state.counters["ratio_to_target"] = cpu_ms / 50;
 }
 BENCHMARK(BM_SRun20s)->Unit(benchmark::kMillisecond);
 
 void BM_LinearizeAndClassify(benchmark::State& state) {
   const RigParams p = s2();
+  const std::clock_t c0 = std::clock();
   for (auto _ : state) benchmark::DoNotOptimize(analyze_stability(p).max_real_part);
-  state.counters["target_ms"] = 10;
+  const double cpu_ms = 1e3 * (std::clock() - c0) / CLOCKS_PER_SEC / state.iterations();
+  state.counters["cpu_ms"] = cpu_ms;
+  state.counters["ratio_to_target"] = cpu_ms / 10;
 }
 BENCHMARK(BM_LinearizeAndClassify)->Unit(benchmark::kMillisecond);
 
@@ -62,8 +73,15 @@ void BM_Sweep100x100(benchmark::State& state) {
   SweepParams s;
   s.base = s2();
   s.axes = {{"upper.inertia.xx", 0.40, 0.52, 100}, {"upper.inertia.yy", 0.20, 0.30, 100}};
-  for (auto _ : state) benchmark::DoNotOptimize(sweep_points(s).size());
-  state.counters["target_ms"] = 10000;
+  double wall_ms = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(sweep_points(s).size());
+    wall_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  wall_ms /= state.iterations();
+  state.counters["wall_ms"] = wall_ms;
+  state.counters["ratio_to_target"] = wall_ms / 10000;
 }
 BENCHMARK(BM_Sweep100x100)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 

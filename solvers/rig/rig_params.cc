@@ -43,7 +43,6 @@ double spin_angle(const SpinProfile& s, double t) {
 }
 
 void validate(const RigParams& p, FieldViolations& out) {
-  using std::to_string;
   const double half_pi = std::numbers::pi / 2;
 
   // Upper assembly: positive mass and inertias that a real mass distribution can have (each principal moment
