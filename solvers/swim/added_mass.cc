@@ -96,12 +96,42 @@ ElementAddedMass element_added_mass(const PanelBody& body, double rho_f, const s
   out.mm = 0.5 * (mm_raw + mm_raw.transpose());
   if (dirs.empty()) return out;
   const MatX y = sys.solve_transposed(sys.cpot().transpose() * lb);
+  const int p = sys.size();
   out.dmm.reserve(dirs.size());
   for (const ShapeDirection& dir : dirs) {
     const PanelSystem::Derivative dp = sys.derivative(dir.dnodes, dir.panel_motion);
     const MatX db = data_derivative(body, sys, dp, dir, raw, flux_balance);
-    MatX d = (dp.dcpot * s).transpose() * lb + (db - dp.danm * s).transpose() * y +
-             psi.transpose() * (dp.dlength.asDiagonal() * b + sys.length().asDiagonal() * db);
+    // Panels [0, f) do not move, panels [a, p) rotate rigidly (their mutual influences are invariant); only
+    // [f, a) deform or carry changing data (panels sorted by owner, see build_outline). Then
+    //   dMM = -rho_f [ S^T W + dB^T Y + Psi^T (dL B + L dB) ],  W = dCpot^T L B - dAnm^T Y,
+    // with dB, dL zero outside [f, a) and dCpot, dAnm zero on the fixed-fixed and rigid-rigid blocks.
+    // The balanced data of every panel of an element with a deforming panel change (the element's mean
+    // flux changes), so the middle range is widened to whole elements.
+    int f = 0, a = p;
+    if (!dir.panel_motion.empty()) {
+      while (f < p && dir.panel_motion[f] == 0) ++f;
+      while (a > f && dir.panel_motion[a - 1] == 1) --a;
+      if (f < a) {
+        const int first_owner = body.panels[f].owner, last_owner = body.panels[a - 1].owner;
+        while (f > 0 && body.panels[f - 1].owner == first_owner) --f;
+        while (a < p && body.panels[a].owner == last_owner) ++a;
+      }
+    }
+    const int k2 = static_cast<int>(b.cols());
+    MatX w(p, k2);
+    // Columns [0, f): rows [f, p) only.
+    w.topRows(f) = dp.dcpot.block(f, 0, p - f, f).transpose() * lb.bottomRows(p - f) -
+                   dp.danm.block(f, 0, p - f, f).transpose() * y.bottomRows(p - f);
+    // Columns [f, a): all rows.
+    w.middleRows(f, a - f) = dp.dcpot.middleCols(f, a - f).transpose() * lb -
+                             dp.danm.middleCols(f, a - f).transpose() * y;
+    // Columns [a, p): rows [0, a) only.
+    w.bottomRows(p - a) = dp.dcpot.block(0, a, a, p - a).transpose() * lb.topRows(a) -
+                          dp.danm.block(0, a, a, p - a).transpose() * y.topRows(a);
+    const MatX ldb = dp.dlength.segment(f, a - f).asDiagonal() * b.middleRows(f, a - f) +
+                     sys.length().segment(f, a - f).asDiagonal() * db.middleRows(f, a - f);
+    MatX d = s.transpose() * w + db.middleRows(f, a - f).transpose() * y.middleRows(f, a - f) +
+             psi.middleRows(f, a - f).transpose() * ldb;
     d *= -rho_f;
     out.dmm.push_back(0.5 * (d + d.transpose()));
   }

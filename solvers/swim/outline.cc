@@ -106,6 +106,10 @@ PanelBody build_outline(const Chain& chain, const VecX& q, const HalfWidth& h, i
     const int a = node_ids(i, n_st).second, b = node_ids(i - 1, n_st).second;
     body.panels.push_back({a % n_nodes, b % n_nodes, owner});
   }
+  // Panels sorted by owner (the method does not depend on their order): the panels of the elements fore and
+  // aft of a joint are then contiguous, which element_added_mass uses to skip the zero blocks of dAnm.
+  std::stable_sort(body.panels.begin(), body.panels.end(),
+                   [](const Panel& x, const Panel& y) { return x.owner < y.owner; });
   return body;
 }
 

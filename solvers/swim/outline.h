@@ -46,7 +46,8 @@ HalfWidth ellipse_taper(double h0, double length);
 // Linear interpolation of a table (s / l, h) sorted in s / l, extended by its end values.
 HalfWidth tabulated_half_width(std::vector<double> s_over_l, std::vector<double> h, double length);
 
-// Builds the outline of the chain at q with m panels per face per element (spec 6.2).
+// Builds the outline of the chain at q with m panels per face per element (spec 6.2). Nodes run
+// counterclockwise around the body; panels are listed sorted by owner element.
 // Requires: m >= 1, |psi_j| < pi for every joint.
 PanelBody build_outline(const Chain& chain, const VecX& q, const HalfWidth& h, int m);
 
