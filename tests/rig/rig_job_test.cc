@@ -67,6 +67,28 @@ TEST(RigJob, EveryExampleValidatesAndRuns) {
   EXPECT_GE(n, 17);
 }
 
+// The seed's tables as named case files (issue 3 item 7): 1S, 1C, 3S, 3C, 1E, 1SE, 2E, 2SE, S1-S4.
+TEST(RigJob, SeedRunsHaveCaseFiles) {
+  std::set<std::string> names;
+  for (const auto& e : fsdyn::examples::embedded_examples()) names.insert(std::string(e.name));
+  for (const char* want : {"rig/cams_1s", "rig/cams_1c", "rig/cams_3s", "rig/cams_3c", "rig/exp_1e", "rig/exp_1se",
+                           "rig/exp_2e", "rig/exp_2se", "rig/satell_s1", "rig/satell_s2", "rig/satell_s3",
+                           "rig/satell_s4", "rig/seed_nominal", "rig/satell_s2_si"})
+    EXPECT_TRUE(names.count(want)) << want;
+  bool sweep = false;
+  for (const auto& e : fsdyn::examples::embedded_examples())
+    if (e.name.substr(0, 4) == "rig/" && parse(e.json).has_sweep()) sweep = true;
+  EXPECT_TRUE(sweep);
+}
+
+// The SI case file is the US one converted: same lambda(1 s) of S2 (spec 6.5: +0.1192, -0.0260).
+TEST(RigJob, SiCaseFileMatchesScenario) {
+  MemoryContext ctx;
+  ASSERT_EQ(rig_job_kind().run(example("rig/satell_s2_si"), ctx).status, SolverStatus::kCompleted);
+  EXPECT_NEAR(ctx.value("lambda1", 100), 0.1192, 1.5e-4);
+  EXPECT_NEAR(ctx.value("lambda2", 100), -0.0260, 1.5e-4);
+}
+
 // The server's demo case: S2 in 1 g for 2 s, lambda(1 s) = (+0.1192, -0.0260) (spec 6.5), well under 1 s.
 TEST(RigJob, SeedNominalIsShortAndMatchesScenario) {
   const fsdyn::v1::RunSpec& spec = example("rig/seed_nominal");
