@@ -123,7 +123,9 @@ SqliteStore::SqliteStore(std::string path, const StoreOptions& options, std::uni
     : path_(std::move(path)),
       options_(options),
       queue_(std::make_shared<WriteQueue>(
-          std::move(writer), WriteQueue::Options{options.max_queued_bytes, options.flush_interval / 2, 4096, 32 << 20})),
+          std::move(writer),
+          WriteQueue::Options{options.max_queued_bytes,
+                              std::max(std::chrono::milliseconds(1), options.flush_interval / 2), 4096, 32 << 20})),
       readers_(path_, options.busy_timeout) {}
 
 SqliteStore::~SqliteStore() { close(); }

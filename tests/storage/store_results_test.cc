@@ -281,6 +281,44 @@ TEST_F(StoreResults, WaitForChangeWakesOnStateChangeAndTimesOut) {
   EXPECT_LT(Clock::now() - start, std::chrono::seconds(1));
 }
 
+TEST_F(StoreResults, MalformedChunkIsDataLossForSeriesAndEmptyForStreams) {
+  auto w = begin(1);
+  write(*w, 1, 0, 250, linear);
+  w->flush(true);
+  // Damage chunk seq 2 behind the store's back: its v blob loses a byte.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open_v2(dir_.file("t.db").c_str(), &db, SQLITE_OPEN_READWRITE, nullptr), SQLITE_OK);
+  sqlite3_busy_timeout(db, 5000);
+  ASSERT_EQ(sqlite3_exec(db, "UPDATE chunks SET v = substr(v, 2) WHERE seq = 2", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+  std::vector<double> t, v;
+  Status st = store_->read_series("r", 0, 0.0, 100.0, &t, &v);
+  EXPECT_EQ(st.code, Status::Code::kDataLoss);
+  EXPECT_NE(st.message.find("seq 2"), std::string::npos) << st.message;
+  EXPECT_TRUE(t.empty() && v.empty());
+  // A window that avoids the damaged chunk still reads.
+  EXPECT_TRUE(store_->read_series("r", 0, 0.0, 0.5, &t, &v).ok());
+  EXPECT_EQ(t.size(), 51u);
+  auto chunks = store_->read_chunks("r", 0, {}, 1000);
+  ASSERT_EQ(chunks.size(), 3u);
+  EXPECT_EQ(chunks[1].seq, 2);
+  EXPECT_TRUE(chunks[1].t.empty() && chunks[1].v.empty());
+  EXPECT_EQ(chunks[2].v.size(), 50u);
+}
+
+TEST(StoreStates, NamesAndTerminality) {
+  const std::vector<std::pair<RunState, std::string>> names = {
+      {RunState::kQueued, "QUEUED"},       {RunState::kRunning, "RUNNING"}, {RunState::kCancelling, "CANCELLING"},
+      {RunState::kSucceeded, "SUCCEEDED"}, {RunState::kFailed, "FAILED"},   {RunState::kCancelled, "CANCELLED"}};
+  for (const auto& [s, name] : names) {
+    EXPECT_EQ(to_string(s), name);
+    EXPECT_EQ(is_terminal(s), s == RunState::kSucceeded || s == RunState::kFailed || s == RunState::kCancelled);
+  }
+  // Same numbers as fsdyn.v1.Run.State (runs.proto): persisted, must not change.
+  EXPECT_EQ(static_cast<int>(RunState::kQueued), 1);
+  EXPECT_EQ(static_cast<int>(RunState::kCancelled), 6);
+}
+
 TEST_F(StoreResults, WritesAfterCloseAreRefused) {
   auto w = begin(1);
   store_->close();
