@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <thread>
 
@@ -73,19 +74,28 @@ fsdyn::v1::Run BenchServer::run_to_end(const fsdyn::v1::RunSpec& spec) {
   return run;
 }
 
+namespace {
+// Multiplies the double field `name` of the spec's kind message; false when there is none (or it is 0,
+// which means "the default" in these specs and cannot be scaled).
+bool scale_field(fsdyn::v1::RunSpec& spec, const char* name, double factor) {
+  const auto* refl = spec.GetReflection();
+  const auto* kind = refl->GetOneofFieldDescriptor(spec, spec.GetDescriptor()->FindOneofByName("kind"));
+  if (kind == nullptr) return false;
+  google::protobuf::Message* m = refl->MutableMessage(&spec, kind);
+  const auto* f = m->GetDescriptor()->FindFieldByName(name);
+  if (f == nullptr || f->cpp_type() != google::protobuf::FieldDescriptor::CPPTYPE_DOUBLE || f->is_repeated())
+    return false;
+  const double v = m->GetReflection()->GetDouble(*m, f);
+  if (v == 0) return false;
+  m->GetReflection()->SetDouble(m, f, v * factor);
+  return true;
+}
+}  // namespace
+
 fsdyn::v1::RunSpec scale_end_time(const fsdyn::v1::RunSpec& spec, double factor) {
   fsdyn::v1::RunSpec out = spec;
-  const auto* refl = out.GetReflection();
-  const auto* kind = refl->GetOneofFieldDescriptor(out, out.GetDescriptor()->FindOneofByName("kind"));
-  if (kind == nullptr) return out;
-  google::protobuf::Message* m = refl->MutableMessage(&out, kind);
-  for (const char* name : {"end_time", "t_end", "duration"}) {
-    const auto* f = m->GetDescriptor()->FindFieldByName(name);
-    if (f != nullptr && f->cpp_type() == google::protobuf::FieldDescriptor::CPPTYPE_DOUBLE && !f->is_repeated()) {
-      m->GetReflection()->SetDouble(m, f, m->GetReflection()->GetDouble(*m, f) * factor);
-      break;
-    }
-  }
+  for (const char* name : {"end_time", "t_end", "duration"})
+    if (scale_field(out, name, factor)) break;
   return out;
 }
 
@@ -95,8 +105,13 @@ fsdyn::v1::RunSpec BenchServer::spec_with_samples(const fsdyn::v1::Example& ex, 
     fmt::print(stderr, "the nominal run stored no samples\n");
     std::exit(1);
   }
-  const double per_run = static_cast<double>(nominal.channels(0).samples());
-  return scale_end_time(ex.spec(), 1.02 * samples / per_run);
+  const double factor = 1.02 * samples / static_cast<double>(nominal.channels(0).samples());
+  // More samples per simulated second where the spec has an output rate (cheap: dense output), more
+  // simulated time for the rest; at most 20x longer so that the solver time stays short.
+  const double time_factor = std::min(factor, 20.0);
+  fsdyn::v1::RunSpec spec = scale_end_time(ex.spec(), time_factor);
+  if (!scale_field(spec, "sample_rate", factor / time_factor)) spec = scale_end_time(ex.spec(), factor);
+  return spec;
 }
 
 void print_figure(const std::string& name, double value, const std::string& unit, double target,
