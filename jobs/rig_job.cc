@@ -3,6 +3,8 @@
 #include "jobs/rig_job.h"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <thread>
 
 #include "jobs/kinds.h"
@@ -67,6 +69,13 @@ void stability_summary(const fsdyn::rig::StabilityAnalysis& a, SolverContext& ct
   ctx.set_summary({"composite_iz", a.composite_inertia.z(), "", "kg m^2"});
   ctx.set_summary({"eq11_margin", a.seed_rules.eq11_margin, "", "kg m^2"});
   ctx.set_summary({"eq15_margin", a.seed_rules.eq15_margin, "", "kg m^2"});
+  std::string eig;
+  char buf[64];
+  for (auto e : a.eigenvalues) {
+    std::snprintf(buf, sizeof buf, "%s%.6g%+.6gi", eig.empty() ? "" : " ", e.real(), e.imag());
+    eig += buf;
+  }
+  ctx.set_summary({"eigenvalues", 0, eig, "1/s"});
 }
 
 constexpr int kRigChannels = 30;

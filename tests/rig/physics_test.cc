@@ -397,26 +397,31 @@ TEST(RigScenario, CamsUndampedHasNoTrend) {
   }
 }
 
-// CAMS-style runs (spec 6.5): 1S decays, 3S grows; envelope of beta in 5-s windows over 40 s.
+// CAMS-style runs (spec 6.5): 1S decays, 3S grows (envelope of beta in 5-s windows over 40 s), and so does
+// pendulum 2's radial deviation |theta2 - delta|.
 TEST(RigScenario, CamsMaxAxisDecaysMinAxisGrows) {
   for (bool three : {false, true}) {
     RigParams p = test::cams_run(three);
-    p.end_time = 40;
+    p.end_time = 30;  // 3S tips over into a flat spin (lambda1 -> pi/2) near 35 s
     p.sample_rate = 20;
     const auto r = test::run(p);
-    ASSERT_NE(r->outcome.status, SolverStatus::kDiverged);
-    const auto beta = r->ctx.series("beta");
-    std::vector<double> env;
+    ASSERT_EQ(r->outcome.status, SolverStatus::kCompleted);
+    const double delta = droop_angle(p.hinge_radius, p.pendulum_length, p.spin.rate, p.gravity);
+    const auto beta = r->ctx.series("beta"), th2 = r->ctx.series("theta2");
+    std::vector<double> env(6, 0.0), dev(6, 0.0);
     for (std::size_t i = 0; i < beta.size(); ++i) {
-      const std::size_t w = std::min<std::size_t>(i / 100, 7);
-      if (w >= env.size()) env.push_back(0);
+      const std::size_t w = std::min<std::size_t>(i / 100, 5);
       env[w] = std::max(env[w], beta[i]);
+      if (i > 10) dev[w] = std::max(dev[w], std::abs(th2[i] - delta));  // skip the initial transient
     }
-    if (!three) EXPECT_LT(env.back() / env.front(), 0.7);
-    else {
+    if (!three) {
+      EXPECT_LT(env.back() / env.front(), 0.7);
+      EXPECT_LT(dev.back(), dev.front());
+    } else {
       double mx = 0;
       for (double e : env) mx = std::max(mx, e);
       EXPECT_GT(mx, 1.5 * env.front());
+      EXPECT_GT(dev.back(), dev.front());
     }
   }
 }
