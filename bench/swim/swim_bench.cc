@@ -15,8 +15,8 @@ void BM_Step(benchmark::State& state, const char* name) {
   Swimmer sw(*fsdyn::swim::table1_case(name));
   for (int i = 0; i < 50; ++i) sw.step();  // leave the start-up
   for (auto _ : state) benchmark::DoNotOptimize(sw.step());
-  state.counters["us_per_step"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // Ratio of the CPU time per step to the anchor (167 us for N = 9, 1.67 ms for N = 27) is printed by
+  // swim_case_timing for whole runs; here the Time/CPU columns are the figure.
 }
 BENCHMARK_CAPTURE(BM_Step, case_i_N9, "i")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Step, case_xii_N27, "xii")->Unit(benchmark::kMicrosecond);
