@@ -3,4 +3,5 @@
 add_executable(slosh_dam_break_bench dam_break_bench.cc)
 target_link_libraries(slosh_dam_break_bench PRIVATE fsdyn_slosh)
 target_include_directories(slosh_dam_break_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(slosh_dam_break_bench PRIVATE FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_compile_definitions(slosh_dam_break_bench PRIVATE FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  FSDYN_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -129,7 +129,7 @@ int SloshSolver::solve_viscosity(double dt) {
       rmax = std::max(rmax, std::abs(r[f]));
       scale = std::max(scale, std::abs(rhs[f]));
     }
-    const double tol = 1e-12 * std::max(scale, 1e-300);
+    const double tol = 1e-9 * std::max(scale, 1e-300);  // relative to the largest term of the right side
     int it = 0;
     if (rmax > tol) {
       for (std::size_t f = 0; f < nf; ++f) z[f] = diag[f] > 0 ? r[f] / diag[f] : 0.0;
