@@ -52,8 +52,6 @@ void validate(const FlexParams& p, FieldViolations& out) {
       out.require_non_negative(path + ".pendulum.damping_ratio", t.pendulum.damping_ratio);
     }
   }
-  out.require_non_negative("spin.rate", p.spin.rate);
-  if (p.spin.kind != SpinProfile::Kind::kConstant) out.require_positive("spin.ramp_time", p.spin.ramp_time);
   out.require_in_range("initial_lambda1", p.initial_lambda1, -1.2, 1.2);
   out.require_in_range("initial_lambda2", p.initial_lambda2, -1.2, 1.2);
   out.require_finite("initial_lambda1_rate", p.initial_lambda1_rate);
@@ -69,6 +67,8 @@ void validate(const FlexParams& p, FieldViolations& out) {
   }
   const auto& ig = p.integrator;
   if (p.analysis == FlexParams::Analysis::kTime) {
+    out.require_non_negative("spin.rate", p.spin.rate);
+    if (p.spin.kind != SpinProfile::Kind::kConstant) out.require_positive("spin.ramp_time", p.spin.ramp_time);
     out.require_positive("end_time", p.end_time);
     out.require_non_negative("output_interval", p.output_interval);
     if (out.require_positive("integrator.dt", ig.dt)) {

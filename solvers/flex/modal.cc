@@ -46,7 +46,9 @@ ModalResult modal_analysis(const AssembledModel& am, double omega, std::array<bo
   };
   for (int b = 0; b < nf; ++b) {
     const int i = r.free[b];
-    const double hq = i < 3 ? 1e-6 : 1e-7, hv = i < 3 ? 1e-5 : 1e-5;
+    // h is at most quadratic in (eta, eta') at fixed rigid state, so central differences are exact there and a
+    // large step avoids round-off; the rigid angles enter through sin/cos and get a small step.
+    const double hq = i < 3 ? 1e-6 : 1e-4, hv = i < 3 ? 1e-5 : 1e-3;
     Eigen::VectorXd xp = q, xm = q, vp = qd, vm = qd;
     xp(i) += hq;
     xm(i) -= hq;
@@ -54,6 +56,23 @@ ModalResult modal_analysis(const AssembledModel& am, double omega, std::array<bo
     vp(i) += hv;
     vm(i) -= hv;
     r.c.col(b) = (residual(q, vp) - residual(q, vm)) / (2 * hv);
+  }
+  // Without gyroscopic coupling and with symmetric stiffness the modes are those of the symmetric pencil
+  // (K, M), solved accurately; otherwise the first-order form z' = A z, z = (x, x').
+  const double kn = r.k.norm() + 1e-300;
+  if (r.c.norm() <= 1e-12 * kn * 1e-3 && (r.k - r.k.transpose()).norm() <= 1e-9 * kn) {
+    const Eigen::MatrixXd ks = 0.5 * (r.k + r.k.transpose()), ms = 0.5 * (r.m + r.m.transpose());
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(ks, ms);
+    for (int i = 0; i < nf; ++i) {
+      const double lam = es.eigenvalues()(i);
+      Mode md;
+      md.frequency_hz = lam > 0 ? std::sqrt(lam) / (2 * std::numbers::pi) : 0.0;
+      md.growth_rate = lam < 0 ? std::sqrt(-lam) : 0.0;
+      md.shape = es.eigenvectors().col(i).cwiseAbs();
+      if (md.shape.maxCoeff() > 0) md.shape /= md.shape.maxCoeff();
+      r.modes.push_back(md);
+    }
+    return r;
   }
   // First-order form z' = A z, z = (x, x').
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * nf, 2 * nf);
