@@ -6,6 +6,7 @@ namespace fsdyn::storage::detail {
 
 void cut_locked(WriterBuffer& b, WriteQueue& queue, bool backpressure) {
   if (b.t.empty()) return;
+  b.cut_any = true;
   auto batch = std::make_shared<ChunkBatch>();
   batch->run_id = b.run_id;
   batch->generation = b.generation;
@@ -42,7 +43,9 @@ void RunWriterImpl::append_row(double t, const double* values, int count) {
     b.v[static_cast<size_t>(c)].push_back(std::numeric_limits<double>::quiet_NaN());
   }
   samples_ += b.channels;
-  if (static_cast<int>(b.t.size()) >= b.chunk_samples) cut_locked(b, *queue_, true);
+  if (static_cast<int>(b.t.size()) >= (b.cut_any ? b.chunk_samples : b.first_chunk_samples)) {
+    cut_locked(b, *queue_, true);
+  }
 }
 
 void RunWriterImpl::flush(bool wait) {

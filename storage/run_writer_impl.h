@@ -22,18 +22,24 @@
 namespace fsdyn::storage::detail {
 
 struct WriterBuffer {
-  WriterBuffer(std::string id, uint64_t gen, int n_channels, int chunk)
-      : run_id(std::move(id)), generation(gen), channels(n_channels), chunk_samples(chunk) {}
+  WriterBuffer(std::string id, uint64_t gen, int n_channels, int chunk, int first_chunk)
+      : run_id(std::move(id)),
+        generation(gen),
+        channels(n_channels),
+        chunk_samples(chunk),
+        first_chunk_samples(first_chunk > 0 && first_chunk < chunk ? first_chunk : chunk) {}
 
   const std::string run_id;
   const uint64_t generation;
   const int channels;
   const int chunk_samples;
+  const int first_chunk_samples;  // rows of the first chunk (StoreOptions::first_chunk_samples)
 
   std::mutex mu;  // guards the fields below
   std::vector<double> t;
   std::vector<std::vector<double>> v;
   std::chrono::steady_clock::time_point first_row_time;  // when the oldest buffered row was appended
+  bool cut_any = false;                                  // a chunk has been cut (the first one is shorter)
 };
 
 // Submits the buffered rows, if any, as one ChunkBatch. Requires: b.mu held by the caller.

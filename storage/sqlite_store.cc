@@ -34,6 +34,7 @@ Status validate_options(const std::string& path, const StoreOptions& o) {
     add("options.chunk_samples: must be in [1, 65536], got " + std::to_string(o.chunk_samples));
   }
   if (o.flush_interval.count() <= 0) add("options.flush_interval: must be > 0 ms");
+  if (o.first_chunk_samples < 0) add("options.first_chunk_samples: must be >= 0");
   if (o.busy_timeout.count() < 0) add("options.busy_timeout: must be >= 0 ms");
   if (o.max_queued_bytes <= 0) add("options.max_queued_bytes: must be > 0");
   return problems.empty() ? Status::Ok() : Status::InvalidArgument(problems);
@@ -287,7 +288,8 @@ std::unique_ptr<RunWriter> SqliteStore::begin_results(const std::string& id, con
   st = queue_->call([&](WriterState& w) { return op_begin_results(w, id, channels, generation); });
   if (!st.ok()) return nullptr;
   auto buffer =
-      std::make_shared<WriterBuffer>(id, generation, static_cast<int>(channels.size()), options_.chunk_samples);
+      std::make_shared<WriterBuffer>(id, generation, static_cast<int>(channels.size()),
+                                               options_.chunk_samples, options_.first_chunk_samples);
   {
     std::lock_guard lock(writers_mu_);
     writers_[id] = buffer;

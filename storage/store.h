@@ -119,6 +119,10 @@ struct RunPage {
 struct StoreOptions {
   int chunk_samples = 8192;                          // samples per channel before a chunk is cut (64 KiB)
   std::chrono::milliseconds flush_interval{100};     // a partial chunk older than this is committed
+  // The first chunk of each RunWriter is cut after this many rows (0 = no special first chunk), so that a
+  // watcher sees a run's first sample at once instead of after flush_interval (issue 2 "Speed": CreateRun to
+  // first streamed sample <= 20 ms). Costs one short chunk per channel and run.
+  int first_chunk_samples = 1;
   std::chrono::milliseconds busy_timeout{5000};
   // Result bytes queued for the writer thread above which RunWriter::append_row blocks (backpressure), so a
   // solver faster than the disk cannot grow memory without bound.

@@ -137,7 +137,7 @@ TEST(StoreConcurrency, WritersAndReadersAtOnce) {
     const auto& id = ids[static_cast<size_t>(r)];
     auto run = store->get_run(id);
     EXPECT_EQ(run->state, RunState::kSucceeded);
-    const int64_t chunks_per_channel = (kRows + 511) / 512;
+    const int64_t chunks_per_channel = 1 + (kRows - 1 + 511) / 512;  // a 1-row first chunk, then 512-row chunks
     EXPECT_EQ(run->last_seq, chunks_per_channel * kChannels) << id;
     for (const auto& ch : store->channels(id)) EXPECT_EQ(ch.samples, kRows) << id;
     std::vector<double> t, v;

@@ -26,6 +26,7 @@ class StoreResults : public ::testing::Test {
   void SetUp() override {
     StoreOptions o;
     o.chunk_samples = 100;
+    o.first_chunk_samples = 0;  // exact 100-row chunks; the short first chunk has its own test
     store_ = open_store(dir_, o);
     ASSERT_TRUE(store_->insert_run(make_run("r"), nullptr).ok());
     ASSERT_TRUE(store_->claim_next_run());
@@ -156,25 +157,28 @@ TEST_F(StoreResults, ReadSeriesErrorsNameTheProblem) {
   EXPECT_EQ(store_->read_series("r", 0, NAN, 1, &t, &v).code, Status::Code::kInvalidArgument);
 }
 
-TEST_F(StoreResults, PartialChunkIsCommittedAfterFlushInterval) {
+TEST_F(StoreResults, FirstRowIsCommittedAtOnceThenPartialChunksAfterFlushInterval) {
   TempDir dir;
-  StoreOptions o;
-  o.flush_interval = std::chrono::milliseconds(50);
+  StoreOptions o;  // defaults: first_chunk_samples = 1, chunk_samples = 8192
+  o.flush_interval = std::chrono::milliseconds(300);
   auto store = open_store(dir, o);
   ASSERT_TRUE(store->insert_run(make_run("live"), nullptr).ok());
   ASSERT_TRUE(store->claim_next_run());
   auto w = store->begin_results("live", {{"x", "", "", 0}});
   const double v = 4.0;
+  w->append_row(0.0, &v, 1);  // the first row is a chunk of its own, committed without any flush
+  EXPECT_EQ(store->wait_for_change("live", 0, Clock::now() + std::chrono::seconds(5)), 1);
+  // The next rows are far below chunk_samples: only the flush interval commits them, and not before it.
   const auto start = Clock::now();
-  w->append_row(0.0, &v, 1);  // far below chunk_samples (8192): only the interval can commit it
-  int64_t seq = store->wait_for_change("live", 0, start + std::chrono::seconds(5));
+  for (int i = 1; i <= 3; ++i) w->append_row(0.1 * i, &v, 1);
+  int64_t seq = store->wait_for_change("live", 1, start + std::chrono::seconds(5));
   const double waited = std::chrono::duration<double>(Clock::now() - start).count();
-  EXPECT_EQ(seq, 1);
-  // Bound: flush_interval (0.05 s) plus one tick (flush_interval / 2) plus a generous scheduling margin.
-  EXPECT_LT(waited, 1.0);
+  EXPECT_EQ(seq, 2);
+  EXPECT_GE(waited, 0.3);  // flush_interval: the rows were held for batching
   auto chunks = store->read_chunks("live", 0, {}, 100);
-  ASSERT_EQ(chunks.size(), 1u);
-  EXPECT_EQ(chunks[0].v, std::vector<double>{4.0});
+  ASSERT_EQ(chunks.size(), 2u);
+  EXPECT_EQ(chunks[0].t, std::vector<double>{0.0});
+  EXPECT_EQ(chunks[1].t, (std::vector<double>{0.1, 0.2, 0.30000000000000004}));
 }
 
 TEST_F(StoreResults, FinishRunCommitsTheOpenWritersSamplesFirst) {
