@@ -3,26 +3,25 @@
 #include <cmath>
 #include <numbers>
 
+#include "solvers/rig/sphere_slosh.h"
+
 namespace fsdyn::rig {
 
 void validate(const SphericalTank& tank, FieldViolations& out) {
   out.require_positive("radius", tank.radius);
   out.require_positive("liquid_density", tank.liquid_density);
-  if (out.require_in_open_range("fill_fraction", tank.fill_fraction, 0, 1) &&
-      std::abs(tank.fill_fraction - 0.5) > 1e-9)
-    out.add("fill_fraction",
-            "only the half-full sphere (0.5) is tabulated (Budiansky 1960, McIver 1989); got " +
-                FieldViolations::format(tank.fill_fraction) + ": give pendulum mass and length directly instead");
+  out.require_in_range("fill_fraction", tank.fill_fraction, kMinFillFraction, kMaxFillFraction);
 }
 
 PendulumAnalogy pendulum_analogy(const SphericalTank& tank) {
   PendulumAnalogy a;
   const double volume = tank.fill_fraction * 4.0 / 3.0 * std::numbers::pi * std::pow(tank.radius, 3);
   a.liquid_mass = tank.liquid_density * volume;
-  a.pendulum_mass = kHalfFullMassFraction * a.liquid_mass;
+  const SphereSloshMode mode = sphere_slosh_mode(tank.fill_fraction);
+  a.pendulum_mass = mode.mass_fraction * a.liquid_mass;
   a.non_slosh_mass = a.liquid_mass - a.pendulum_mass;
   // l = g / omega_1^2 = a / (omega_1^2 a / g): independent of g.
-  a.pendulum_length = tank.radius / kHalfFullFrequencyParameter;
+  a.pendulum_length = tank.radius / mode.frequency_parameter;
   return a;
 }
 

@@ -3,10 +3,10 @@
 // l = g / omega_1^2 hinged at the tank centre (SATELL's simplification) carrying the slosh mass
 // m_p = mu(f) m_liquid; the rest, m_ns = m_liquid - m_p, is a non-slosh point mass at the tank centre.
 //
-// Table (fill fraction f -> omega_1^2 a / g, mu): only the half-full sphere is tabulated, from
-// ../shared/validation/README.md (Budiansky 1960, McIver 1989): omega_1^2 a / g = 1.5602, mu = 0.580,
-// l = 0.641 a. Other fill fractions need Sumner's (NASA TN D-2737) curves, which do not ship with the seed;
-// they are refused by validation rather than guessed (docs/rig.md "Tank-derived pendulums").
+// The mode (omega_1^2 a / g and mu for any fill fraction) is computed by solvers/rig/sphere_slosh.h
+// (Rayleigh-Ritz); the half-full values 1.5602 and 0.580 of ../shared/validation/README.md (Budiansky 1960,
+// McIver 1989) are its check. Fill fractions outside [0.02, 0.95] are refused (accuracy, and the analogy
+// loses meaning for a nearly empty or full tank).
 #pragma once
 
 #include "solvers/common/field_violations.h"
@@ -27,8 +27,7 @@ struct PendulumAnalogy {
   double liquid_mass = 0;
 };
 
-inline constexpr double kHalfFullFrequencyParameter = 1.5602;  // omega_1^2 a / g (Budiansky, McIver)
-inline constexpr double kHalfFullMassFraction = 0.580;
+inline constexpr double kMinFillFraction = 0.02, kMaxFillFraction = 0.95;
 
 // Paths relative to the tank message ("radius", "fill_fraction", "liquid_density").
 void validate(const SphericalTank& tank, FieldViolations& out);

@@ -183,7 +183,7 @@ TEST(RigJob, MissingPendulumModelAndBadTank) {
   EXPECT_EQ(paths(v), std::set<std::string>{"rig.pendulum_model"});
   auto* t = spec.mutable_rig()->mutable_spherical_tank();
   t->set_radius(0.25);
-  t->set_fill_fraction(0.3);
+  t->set_fill_fraction(0.99);
   t->set_liquid_density(-1);
   FieldViolations w;
   rig_job_kind().validate(spec, w);

@@ -12,6 +12,7 @@
 #include "solvers/rig/pendulum_analogy.h"
 #include "solvers/rig/rig_model.h"
 #include "solvers/rig/simulate.h"
+#include "solvers/rig/sphere_slosh.h"
 #include "solvers/rig/stability.h"
 #include "solvers/rig/sweep.h"
 #include "tests/rig/seed_cases.h"
@@ -29,7 +30,7 @@ TEST(RigPendulumAnalogy, HalfFullSixInchSphere) {
   EXPECT_NEAR(a.liquid_mass, 0.0635, 1e-4);
   EXPECT_NEAR(a.pendulum_length, 0.160, 5e-4);
   EXPECT_NEAR(a.pendulum_length / tank.radius, 0.641, 1e-3);  // validation README: 0.641 R
-  EXPECT_NEAR(a.pendulum_mass / a.liquid_mass, 0.580, 1e-12);
+  EXPECT_NEAR(a.pendulum_mass / a.liquid_mass, 0.580, 1e-3);
   EXPECT_NEAR(a.pendulum_mass + a.non_slosh_mass, a.liquid_mass, 1e-15);
 }
 
@@ -52,11 +53,36 @@ TEST(RigPendulumAnalogy, NonSloshMassesAddedExactly) {
   EXPECT_NEAR(wet.upper_mass * wet.cg_height, dry.upper_mass * dry.cg_height + 2 * a.non_slosh_mass * dry.hinge_height, 1e-15);
 }
 
-TEST(RigPendulumAnalogy, OnlyHalfFullIsTabulated) {
+TEST(RigPendulumAnalogy, FillFractionRange) {
   FieldViolations v;
-  validate(SphericalTank{0.25, 0.7, 1000}, v);
+  validate(SphericalTank{0.25, 0.99, 1000}, v);
   ASSERT_EQ(v.list().size(), 1u);
   EXPECT_EQ(v.list()[0].field, "fill_fraction");
+  FieldViolations w;
+  validate(SphericalTank{0.25, 0.3, 1000}, w);
+  EXPECT_TRUE(w.empty());
+}
+
+// The Ritz slosh mode of a sphere: half full, omega^2 a / g = 1.5602 and mass fraction 0.580 (validation
+// README: Budiansky 1960, McIver 1989); the shallow limit tends to a pendulum of length a carrying all the
+// liquid (omega^2 a / g -> 1, fraction -> 1); the frequency rises and the fraction falls with fill.
+TEST(RigSphereSlosh, HalfFullAndLimits) {
+  const SphereSloshMode half = sphere_slosh_mode(0.5);
+  EXPECT_NEAR(half.frequency_parameter, 1.5602, 1e-4);
+  EXPECT_NEAR(half.mass_fraction, 0.580, 1e-3);
+  EXPECT_NEAR(half.surface_height, 0, 1e-12);
+  const SphereSloshMode shallow = sphere_slosh_mode(0.02);
+  EXPECT_GT(shallow.frequency_parameter, 1.0);
+  EXPECT_LT(shallow.frequency_parameter, 1.07);
+  EXPECT_GT(shallow.mass_fraction, 0.93);
+  double last_f = 0, last_m = 2;
+  for (double f = 0.05; f < 0.951; f += 0.05) {
+    const SphereSloshMode m = sphere_slosh_mode(f);
+    EXPECT_GT(m.frequency_parameter, last_f) << f;
+    EXPECT_LT(m.mass_fraction, last_m) << f;
+    last_f = m.frequency_parameter;
+    last_m = m.mass_fraction;
+  }
 }
 
 // Spin profile: rate = d angle / dt and acceleration = d rate / dt (central differences), ramp end values.
