@@ -4,6 +4,8 @@
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/util/json_util.h>
 
+#include <cerrno>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -74,8 +76,18 @@ void check_value(const json& v, const FieldDescriptor* f, const std::string& pat
         wrong("an enum name");
       }
       return;
-    default:  // numbers
-      if (!v.is_number() && !v.is_string()) wrong("a number");
+    default:  // numbers: a JSON number, or a string holding one ("1e3", "NaN", "Infinity", "-Infinity")
+      if (v.is_string()) {
+        const std::string& text = v.get_ref<const std::string&>();
+        if (text == "NaN" || text == "Infinity" || text == "-Infinity") return;
+        char* end = nullptr;
+        errno = 0;
+        (void)std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size())
+          out.push_back({path, fmt::format("must be a number, not the string \"{}\"", text)});
+      } else if (!v.is_number()) {
+        wrong("a number");
+      }
       return;
   }
 }

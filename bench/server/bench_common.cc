@@ -37,8 +37,16 @@ fsdyn::v1::Example BenchServer::rig_example() {
   std::optional<fsdyn::v1::Example> found;
   for (const auto& e : resp.examples())
     if (e.kind() == "rig" && (!found || e.name() == "rig/seed_nominal")) found = e;
+  fsdyn::v1::CreateRunRequest probe;
+  fsdyn::v1::Run run;
+  if (found) {
+    probe.set_example(found->name());
+    probe.set_validate_only(true);
+    auto pctx = conn_->context();
+    if (!conn_->runs().CreateRun(pctx.get(), probe, &run).ok()) found.reset();
+  }
   if (!found) {
-    fmt::print("skipped: no rig example on this server (rig kind not built)\n");
+    fmt::print("skipped: no runnable rig example on this server (rig kind not built)\n");
     std::exit(0);
   }
   return *found;

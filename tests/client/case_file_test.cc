@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 namespace fsdyn::client {
@@ -40,17 +41,27 @@ TEST(CaseFile, NamesEveryWrongTypeAtOnce) {
   auto v = parse_strict_json(R"({"priority": "high?", "validate_only": 1, "request_id": 7, "labels": [1],
                                  "spec": "rig"})",
                              "x.json", req);
-  // "high?" is a string, which the JSON mapping allows for numbers; the protobuf parser refuses it later.
+  // Numbers may be strings in the JSON mapping, but only strings that hold a number.
+  EXPECT_TRUE(has_field(v, "priority"));
   EXPECT_TRUE(has_field(v, "validate_only"));
   EXPECT_TRUE(has_field(v, "request_id"));
   EXPECT_TRUE(has_field(v, "labels"));
   EXPECT_TRUE(has_field(v, "spec"));
-  EXPECT_EQ(v.size(), 4u);
+  EXPECT_EQ(v.size(), 5u);
+}
+
+TEST(CaseFile, NumbersAsStrings) {
+  fsdyn::v1::Progress p;
+  EXPECT_TRUE(parse_strict_json(R"({"sim_time": "1e3", "fraction": "NaN", "step": "12"})", "p.json", p).empty());
+  EXPECT_EQ(p.sim_time(), 1000.0);
+  EXPECT_TRUE(std::isnan(p.fraction()));
+  EXPECT_EQ(p.step(), 12);
 }
 
 TEST(CaseFile, ProtobufParserIsTheFinalWord) {
+  // 2^31 fits a JSON number but not an int32: only the protobuf parser knows.
   fsdyn::v1::CreateRunRequest req;
-  auto v = parse_strict_json(R"({"priority": "high"})", "case.json", req);
+  auto v = parse_strict_json(R"({"priority": 2147483648})", "case.json", req);
   ASSERT_EQ(v.size(), 1u);
   EXPECT_EQ(v[0].field, "case.json");
 }

@@ -1,6 +1,7 @@
 #include "tests/integration/harness.h"
 
 #include <algorithm>
+#include <iostream>
 #include <thread>
 
 #include "client/call_error.h"
@@ -39,8 +40,20 @@ std::optional<fsdyn::v1::Example> Harness::example_of(const std::string& kind) {
   std::optional<fsdyn::v1::Example> found;
   for (const auto& e : resp.examples()) {
     if (e.kind() != kind) continue;
-    if (e.name() == kind + "/seed_nominal") return e;
-    if (!found) found = e;
+    if (!found || e.name() == kind + "/seed_nominal") found = e;
+  }
+  if (!found) return std::nullopt;
+  // Examples are embedded whatever the build; whether the kind runs here, validate_only tells.
+  fsdyn::v1::CreateRunRequest probe;
+  probe.set_example(found->name());
+  probe.set_validate_only(true);
+  fsdyn::v1::Run run;
+  auto pctx = conn_->context();
+  const grpc::Status ps = conn_->runs().CreateRun(pctx.get(), probe, &run);
+  if (!ps.ok()) {
+    std::cerr << "[ skip    ] " << found->name() << " does not validate on this server: " << ps.error_message()
+              << "\n";
+    return std::nullopt;
   }
   return found;
 }

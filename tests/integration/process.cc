@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -16,8 +17,16 @@
 
 namespace fsdyn::integration {
 
-const char* fsdynd_path() { return FSDYN_TEST_FSDYND; }
-const char* fsdyn_cli_path() { return FSDYN_TEST_CLI; }
+// FSDYN_TEST_FSDYND / FSDYN_TEST_CLI in the environment override the built binaries (to test another build
+// or an installed server).
+const char* fsdynd_path() {
+  const char* v = std::getenv("FSDYN_TEST_FSDYND");
+  return v != nullptr && *v != '\0' ? v : FSDYN_TEST_FSDYND;
+}
+const char* fsdyn_cli_path() {
+  const char* v = std::getenv("FSDYN_TEST_CLI");
+  return v != nullptr && *v != '\0' ? v : FSDYN_TEST_CLI;
+}
 
 TempDir::TempDir() {
   std::string tmpl = (std::filesystem::temp_directory_path() / "fsdyn_it_XXXXXX").string();

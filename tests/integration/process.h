@@ -15,7 +15,8 @@
 
 namespace fsdyn::integration {
 
-// Paths of the binaries under test, compiled in through generator expressions (tests/integration/CMakeLists.txt).
+// Paths of the binaries under test, compiled in through generator expressions (tests/integration/CMakeLists.txt);
+// the environment variables FSDYN_TEST_FSDYND and FSDYN_TEST_CLI override them.
 const char* fsdynd_path();
 const char* fsdyn_cli_path();
 

@@ -107,6 +107,11 @@ def main():
             print("SKIP: no rig example on this server (rig kind not built)")
             return SKIP
         ex = next((e for e in rig if e.name == "rig/seed_nominal"), rig[0])
+        try:  # examples are embedded whatever the build; validate_only tells whether the kind runs here
+            stub.CreateRun(runs_pb2.CreateRunRequest(example=ex.name, validate_only=True), timeout=10)
+        except grpc.RpcError as err:
+            print("SKIP: %s does not validate on this server: %s" % (ex.name, err.details()))
+            return SKIP
 
         # Idempotent create.
         req = runs_pb2.CreateRunRequest(spec=ex.spec, request_id="0b9a3c1e-5f2d-4e8a-b6c7-d8e9f0a1b2c3",
