@@ -2,6 +2,9 @@
 //   ingest       samples through RunWriter into SQLite, sustained   >= 2,000,000 samples/s
 //   read_series  1,000,000 samples of one channel (full range)      <= 100 ms
 //   read_chunks  all chunks of a run in seq order (feeds streaming) >= 5,000,000 samples/s
+// and the storage share of two server anchors:
+//   insert_run from 8 threads (CreateRun of tiny runs, over gRPC)   >= 1,000 runs/s
+//   first row appended -> a wait_for_change waiter wakes            (CreateRun to first sample <= 20 ms)
 // Each figure is printed with its ratio to the anchor (> 1 is better than the anchor).
 //
 // Run: fsdyn_storage_bench [--rows N] [--channels N] [--dir DIR]
@@ -12,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <time.h>
@@ -128,6 +132,53 @@ int main(int argc, char** argv) {
     chunk_cpu_rates.push_back(static_cast<double>(n) / t0.cpu_s());
     if (n != static_cast<int64_t>(samples)) std::fprintf(stderr, "read_chunks returned %lld samples\n", (long long)n);
   }
+  // 4. insert_run from 8 threads: each waits for its commit, so concurrent inserts share batches.
+  constexpr int kInsertThreads = 8, kInsertsPerThread = 250;
+  Timer t_insert;
+  {
+    std::vector<std::thread> threads;
+    for (int k = 0; k < kInsertThreads; ++k) {
+      threads.emplace_back([&store, k] {
+        for (int i = 0; i < kInsertsPerThread; ++i) {
+          RunRecord r;
+          r.id = "ins-" + std::to_string(k) + "-" + std::to_string(i);
+          r.kind = "rig";
+          r.request_id = "req-" + r.id;
+          r.spec = std::string(200, 'x');
+          r.labels = {{"bench", "insert"}};
+          store->insert_run(r, nullptr);
+        }
+      });
+    }
+    for (auto& t : threads) t.join();
+  }
+  const double insert_rate = kInsertThreads * kInsertsPerThread / t_insert.wall_s();
+
+  // 5. First-sample latency: a waiter blocks in wait_for_change; the worker appends the first row.
+  std::vector<double> first_ms;
+  for (int k = 0; k < 20; ++k) {
+    const std::string id = "first-" + std::to_string(k);
+    RunRecord r;
+    r.id = id;
+    r.kind = "rig";
+    r.priority = 1000;  // claimed before the queued insert_run runs
+    store->insert_run(r, nullptr);
+    store->claim_next_run();
+    auto w = store->begin_results(id, {{"x", "1", "", 0}});
+    Clock::time_point appended, woke;
+    std::thread waiter([&] {
+      store->wait_for_change(id, 0, Clock::now() + std::chrono::seconds(5));
+      woke = Clock::now();
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the waiter is asleep by now
+    appended = Clock::now();
+    const double v = 1.0;
+    w->append_row(0.0, &v, 1);
+    waiter.join();
+    first_ms.push_back(1e3 * std::chrono::duration<double>(woke - appended).count());
+    store->finish_run(id, RunState::kSucceeded, {}, "");
+  }
+
   const double file_mb = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
   store->close();
   store.reset();
@@ -145,6 +196,11 @@ int main(int argc, char** argv) {
               100.0 / series_median, 100.0 / series_cpu);
   std::printf("%-34s %12.3g/s %12.3g/s %10s %5.2f (%.2f)\n", "read_chunks whole run samples", chunk_median,
               chunk_cpu, "5e6/s", chunk_median / 5e6, chunk_cpu / 5e6);
-  std::printf("(medians: read_series of 5, read_chunks of 3; 'per CPU s' = samples per second of process CPU time)\n");
+  std::printf("%-34s %12.3g/s %14s %10s %5.2f\n", "insert_run, 8 threads", insert_rate, "-", "1e3/s",
+              insert_rate / 1e3);
+  std::printf("%-34s %11.2f ms %14s %10s %5.2f\n", "first row -> waiter wakes (median)", median(first_ms), "-",
+              "20 ms", 20.0 / median(first_ms));
+  std::printf("(medians: read_series of 5, read_chunks of 3, first row of 20; 'per CPU s' = per second of process\n"
+              " CPU time; insert_run and first-row are only the storage share of the server's anchors)\n");
   return 0;
 }
