@@ -76,7 +76,10 @@ void validate_wall_sensors(const google::protobuf::RepeatedPtrField<fsdyn::v1::W
                            FieldViolations& out) {
   std::set<std::string> seen;
   for (int i = 0; i < sensors.size(); ++i) {
-    const std::string at = "[" + std::to_string(i) + "]";
+    // Built piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string temporaries.
+    std::string at = "[";
+    at += std::to_string(i);
+    at += ']';
     const auto& s = sensors[i];
     if (!valid_name(s.name()))
       out.add(at + ".name", "must match [a-z0-9_]+, got \"" + s.name() + "\"");

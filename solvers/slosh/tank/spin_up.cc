@@ -30,7 +30,9 @@ void validate_spin_up(const SpinUpSpec& s, double tank_radius, FieldViolations& 
     if (s.table_time.size() != s.table_rpm.size())
       out.add("table", "time and rpm columns differ in length");
     for (std::size_t i = 0; i < s.table_time.size(); ++i) {
-      const std::string at = "table[" + std::to_string(i) + "]";
+      std::string at = "table[";  // built piecewise (GCC 12 -Wrestrict false positive on operator+)
+      at += std::to_string(i);
+      at += ']';
       if (!std::isfinite(s.table_time[i])) out.add(at + ".time", "must be a finite number");
       else if (i > 0 && !(s.table_time[i] > s.table_time[i - 1]))
         out.add(at + ".time", "must be greater than the previous sample's time " + FieldViolations::format(s.table_time[i - 1]));

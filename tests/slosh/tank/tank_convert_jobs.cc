@@ -97,8 +97,8 @@ TEST(TankConvert, SeedCaseFilesParseAndValidate) {
     double radius = 0;
     if (slosh.has_sphere()) { auto sc = out.scoped("slosh.sphere"); validate_sphere(slosh.sphere(), sc); radius = slosh.sphere().radius(); }
     if (slosh.has_cylinder()) { auto sc = out.scoped("slosh.cylinder"); validate_cylinder(slosh.cylinder(), sc); radius = slosh.cylinder().radius(); }
-    auto su = out.scoped("slosh.spin_up");
-    validate_spin_up(slosh.spin_up(), radius, su);
+    auto su = out.scoped("slosh.motion.spin_up");
+    validate_spin_up(slosh.motion().spin_up(), radius, su);
     auto ws = out.scoped("slosh.wall_sensors");
     validate_wall_sensors(slosh.wall_sensors(), ws);
     EXPECT_TRUE(out.empty()) << name << ": " << (out.empty() ? "" : out.list()[0].field + " " + out.list()[0].description);
