@@ -37,15 +37,17 @@ SloshParams dam(int n, int threads) {
   p.fill.kind = Fill::Kind::kBlocks;
   p.fill.blocks = {LiquidBlock{{0, 0, -1}, {a, 2 * a, 1}}};
   p.motion.gravity = {0, -9.81, 0};
-  p.cfl = 0.45;
   p.threads = threads;
   return p;
 }
 
+// Front as the baseline measures it (openfoam-baseline.md 3.4): right face of the last bottom-row cell with
+// volume fraction >= 0.5, in units of a.
 double front(const SloshSolver& s, double a) {
-  double len = 0;
-  for (int i = 0; i < s.grid().n(0); ++i) len += s.volume_fraction()[s.grid().cell(i, 0, 0)] * s.grid().h(0);
-  return len / a;
+  int last = -1;
+  for (int i = 0; i < s.grid().n(0); ++i)
+    if (s.volume_fraction()[s.grid().cell(i, 0, 0)] >= 0.5) last = i;
+  return (last + 1) * s.grid().h(0) / a;
 }
 
 double front_at(const std::vector<std::pair<double, double>>& hist, double T) {

@@ -7,6 +7,12 @@
 
 namespace fsdyn::slosh {
 
+double SloshSolver::wall_distance(std::size_t q) const {
+  double hmin = grid_.h(0);
+  for (int d = 1; d < grid_.dim(); ++d) hmin = std::min(hmin, grid_.h(d));
+  return std::max(0.5 * grid_.open(q) * hmin, 0.05 * hmin);
+}
+
 Diagnostics SloshSolver::diagnostics() const {
   Diagnostics out;
   const int dim = grid_.dim();
@@ -103,6 +109,12 @@ Diagnostics SloshSolver::diagnostics() const {
           Vec3 fp;
           for (int d = 0; d < 3; ++d) fp[d] = p * geo.wall_area[q] * geo.wall_normal[q][d];
           add(out.pressure_force, out.pressure_moment, x, fp);
+          // No-slip shear of the embedded wall (as in viscosity.cc): mu A_w v / d on the container.
+          Vec3 fv{0, 0, 0};
+          const double un = dot({ucell[0][q], ucell[1][q], dim == 3 ? ucell[2][q] : 0.0}, geo.wall_normal[q]);
+          for (int d = 0; d < dim; ++d)
+            fv[d] = cell_viscosity(q) * geo.wall_area[q] * (ucell[d][q] - un * geo.wall_normal[q][d]) / wall_distance(q);
+          add(out.viscous_force, out.viscous_moment, x, fv);
         }
   return out;
 }

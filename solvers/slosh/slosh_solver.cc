@@ -161,12 +161,13 @@ void SloshSolver::advect_momentum(double dt) {
             if (U == 0) continue;
             double rf, uf;
             if (U > 0) {
-              const bool has = id[e] >= 1;
+              // The far point of the limiter stencil must carry a velocity (closed faces do not).
+              const bool has = id[e] >= 1 && grid_.active_face(d, P - se);
               const std::size_t m = has ? P - se : P;
               rf = limited(rho[m], rho[P], rho[P + se], has);
               uf = limited(u_[d][m], u_[d][P], u_[d][P + se], has);
             } else {
-              const bool has = id[e] + 2 < ne;
+              const bool has = id[e] + 2 < ne && grid_.active_face(d, P + 2 * se);
               const std::size_t m = has ? P + 2 * se : P;
               rf = limited(rho[m], rho[P + se], rho[P], has);
               uf = limited(u_[d][m], u_[d][P + se], u_[d][P], has);
@@ -307,11 +308,13 @@ void SloshSolver::project(double dt, const MotionState& ms) {
 
 double SloshSolver::stable_dt() const {
   const int dim = grid_.dim();
-  double rate = 0;  // sum over directions of max |u_d| / h_d
+  // Split VOF needs the Courant number of each 1D sweep <= 0.5 (Weymouth & Yue 2010): max over directions
+  // of max |u_d| dt / h_d <= cfl.
+  double rate = 0;
   for (int d = 0; d < dim; ++d) {
     double m = 0;
     for (double v : u_[d]) m = std::max(m, std::abs(v));
-    rate += m / grid_.h(d);
+    rate = std::max(rate, m / grid_.h(d));
   }
   double dt = rate > 0 ? params_.cfl / rate : params_.max_dt;
   const MotionState ms = motion_.at(t_);

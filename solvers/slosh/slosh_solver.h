@@ -110,6 +110,8 @@ class SloshSolver {
   double cell_density(std::size_t c) const { return c_[c] * params_.liquid.density + (1 - c_[c]) * params_.gas.density; }
   double cell_viscosity(std::size_t c) const { return c_[c] * params_.liquid.viscosity + (1 - c_[c]) * params_.gas.viscosity; }
   double velocity_scale() const;
+  // Distance from a cut cell's open centroid to its embedded wall (first-order estimate open h / 2).
+  double wall_distance(std::size_t q) const;
   void write_fields(SolverContext& ctx, int index, std::vector<std::pair<double, std::string>>& written) const;
 
   SloshParams params_;

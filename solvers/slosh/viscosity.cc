@@ -35,6 +35,8 @@ int SloshSolver::solve_viscosity(double dt) {
       }
     return n ? s / n : 0.0;
   };
+  const auto& geo = grid_.geometry();
+  const bool has_walls = !geo.wall_area.empty();
   int total_iterations = 0;
   for (int d = 0; d < dim; ++d) {
     const std::size_t nf = grid_.face_count(d);
@@ -99,6 +101,20 @@ int SloshSolver::solve_viscosity(double dt) {
                 r += wmu * a * params_.walls[2 * e + 1].velocity[d];
               }
             }
+          }
+          // No-slip embedded walls (cut cells, REQUESTS.md item 8): first-order wall shear mu A_w / d on the
+          // half of each neighbouring cut cell in this control volume on the tangential part (1 - n_d^2), relative
+          // wall velocity 0 (as
+          // Basilisk's embed.h); d = distance of the open part's centroid from the wall, ~ open h / 2.
+          if (has_walls) {
+            int cl[3] = {i, j, k};
+            cl[d] -= 1;
+            for (std::size_t q : {grid_.cell(cl[0], cl[1], cl[2]), grid_.cell(i, j, k)})
+              if (q < geo.wall_area.size() && geo.wall_area[q] > 0) {
+                // Tangential part only: the normal velocity is already held by the apertures.
+                const double nd = q < geo.wall_normal.size() ? geo.wall_normal[q][d] : 0.0;
+                dg += 0.5 * mu[q] * geo.wall_area[q] / wall_distance(q) * (1 - nd * nd);
+              }
           }
           diag[P] = dg;
           rhs[P] = r;

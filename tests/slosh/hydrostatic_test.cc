@@ -79,6 +79,43 @@ TEST(CutCells, ClosedRegionEqualsSmallerBox) {
     for (int i = 24; i < 36; ++i) EXPECT_EQ(s2.volume_fraction()[j * 36 + i], 0.0);
 }
 
+// No-slip embedded walls (REQUESTS.md item 8): a cut wall that coincides with the right face of the last
+// open column (wall_area dy dz, normal +x, open fraction 1) gives the same wall shear as the box's no-slip
+// wall (mu A / (h/2) on the tangential velocity), so the dam break agrees with the plain box to round-off.
+TEST(CutCells, NoSlipCutWallEqualsBoxWall) {
+  const double a = 0.05;
+  SloshParams box = testing::dam_break(a, 24);
+  SloshParams cut = box;
+  cut.box.nx = 25;
+  CutCellGeometry g = make_box_geometry(cut.box);
+  g.wall_normal.assign(g.box.cell_count(), {0, 0, 0});
+  g.wall_area.assign(g.box.cell_count(), 0.0);
+  for (int j = 0; j < cut.box.ny; ++j) {
+    g.cell_open[g.box.cell_index(24, j, 0)] = 0;
+    g.x_aperture[g.box.x_face_index(24, j, 0)] = 0;
+    g.x_aperture[g.box.x_face_index(25, j, 0)] = 0;
+    g.wall_area[g.box.cell_index(23, j, 0)] = cut.box.dy * cut.box.dz;
+    g.wall_normal[g.box.cell_index(23, j, 0)] = {1, 0, 0};
+  }
+  for (int j = 0; j <= cut.box.ny; ++j) g.y_aperture[g.box.y_face_index(24, j, 0)] = 0;
+  cut.geometry = g;
+  box.pressure_tolerance = cut.pressure_tolerance = 1e-14;
+  SloshSolver s1(box), s2(cut);
+  for (int n = 0; n < 60; ++n) {
+    ASSERT_TRUE(s1.step(1e-3));
+    ASSERT_TRUE(s2.step(1e-3));
+  }
+  double err = 0, vmax = 0;
+  for (int j = 1; j < 24; ++j)
+    for (int i = 0; i < 24; ++i) {
+      err = std::max(err, std::abs(s1.volume_fraction()[j * 24 + i] - s2.volume_fraction()[j * 25 + i]));
+      vmax = std::max(vmax, std::abs(s1.velocity(1)[j * 24 + i]));
+      err = std::max(err, std::abs(s1.velocity(1)[j * 24 + i] - s2.velocity(1)[j * 25 + i]) / 1.0);
+    }
+  EXPECT_GT(vmax, 0.05);  // the flow has reached the wall region
+  EXPECT_LT(err, 1e-9);
+}
+
 // Spec 6.2: constant lateral acceleration a of the tank gives the plane surface eta(x) = -(a/g) x about
 // mid-length. The acceleration is ramped in over 2.5 first-mode periods (half-cosine) and held, with a
 // viscous liquid so that the residual sloshing decays; slope by least squares over the inner 80 % of the
