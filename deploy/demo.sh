@@ -21,21 +21,35 @@ read -r grpc_port http_port < <(sed -E 's/.*grpc_port=([0-9]+) http_port=([0-9]+
 export FSDYN_ADDR=127.0.0.1:$grpc_port
 echo "== fsdynd is up: gRPC $FSDYN_ADDR, HTTP http://127.0.0.1:$http_port, database $db"
 
+# Submits an example, waits for it, prints the run (with its summary) and a decimated look at two channels:
+# the first channels whose names start with one of the given prefixes.
 run_case() {
-  local example=$1 channels=$2
+  local example=$1 prefixes=$2
   echo
   echo "== fsdyn submit --example $example --wait"
-  local id
-  id=$("$fsdyn" submit --example "$example" --wait -o json | python3 -c 'import json,sys; print(json.load(sys.stdin)["id"])')
+  local json id channels
+  json=$("$fsdyn" submit --example "$example" --wait -o json) || true
+  id=$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["id"])' "$json")
   "$fsdyn" get "$id"
-  echo "-- first and last samples of $channels (fsdyn history $id --channels $channels --max-points 6):"
-  "$fsdyn" history "$id" --channels "$channels" --max-points 6 --format csv
+  channels=$(python3 - "$json" "$prefixes" <<'PY'
+import json, sys
+run = json.loads(sys.argv[1]); prefixes = sys.argv[2].split(",")
+names = [c["name"] for c in run.get("channels", [])]
+pick = [n for p in prefixes for n in names if n.startswith(p)][:2] or names[:2]
+print(",".join(dict.fromkeys(pick)))
+PY
+)
+  echo "-- fsdyn history $id --channels $channels --max-points 8 --format csv"
+  "$fsdyn" history "$id" --channels "$channels" --max-points 8 --format csv
 }
 
-run_case rig/seed_nominal "${DEMO_RIG_CHANNELS:-lambda1,beta}"
-if "$fsdyn" examples list | grep -q '^slosh/sphere_demo'; then
-  run_case slosh/sphere_demo "${DEMO_SLOSH_CHANNELS:-h_outboard}"
-fi
+run_case rig/seed_nominal "lambda1,beta"
+for slosh_case in slosh/seed_i3_demo slosh/seed_i3_coarse; do
+  if "$fsdyn" examples list | grep -q "$slosh_case\b"; then
+    run_case "$slosh_case" "h_wall"
+    break
+  fi
+done
 echo
 echo "== the same run over HTTP/JSON: curl http://127.0.0.1:$http_port/v1/runs?page_size=2"
 python3 - "$http_port" <<'PY'

@@ -90,17 +90,18 @@ std::string history_csv(const fsdyn::v1::TimeHistory& h) {
              std::equal(h.series(i).t().begin(), h.series(i).t().end(), h.series(0).t().begin());
   if (shared) {
     out = "t";
-    for (const auto& s : h.series()) out += "," + s.channel();
+    for (const auto& s : h.series()) out.append(",").append(s.channel());
     out += "\n";
     for (int k = 0; k < h.series(0).t_size(); ++k) {
       out += format_number(h.series(0).t(k));
-      for (const auto& s : h.series()) out += "," + format_number(s.values(k));
+      for (const auto& s : h.series()) out.append(",").append(format_number(s.values(k)));
       out += "\n";
     }
   } else {
     out = "channel,t,value\n";
     for (const auto& s : h.series())
-      for (int k = 0; k < s.t_size(); ++k) out += s.channel() + "," + format_number(s.t(k)) + "," + format_number(s.values(k)) + "\n";
+      for (int k = 0; k < s.t_size(); ++k)
+        out.append(s.channel()).append(",").append(format_number(s.t(k))).append(",").append(format_number(s.values(k))).append("\n");
   }
   return out;
 }
