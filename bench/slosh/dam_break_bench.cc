@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -61,6 +62,12 @@ double front_at(const std::vector<std::pair<double, double>>& hist, double T) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // OpenMP threads that wait at a barrier spin by default; on a shared machine that turns 2 threads into a
+  // 100x slow-down. The runtime reads OMP_WAIT_POLICY only at start-up, so re-execute with it set.
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);
+  }
   const int n = argc > 1 ? std::atoi(argv[1]) : 160;
   std::vector<int> threads;
   for (int i = 2; i < argc; ++i) threads.push_back(std::atoi(argv[i]));
