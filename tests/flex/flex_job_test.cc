@@ -52,6 +52,43 @@ TEST(FlexJob, EveryExampleValidatesAndRunsShortened) {
   EXPECT_GE(count, 7);
 }
 
+// The 2.3 spin-up to 60 rpm, run in full from its case file (spec 6.6 P4, here with frozen liquid): the tank
+// oscillates about the static flare of the same model at 60 rpm (computed independently by the modal job's
+// equilibrium), mean over the last second within 5 %, at 2-5 Hz (spec 5.6: flare mode 3.3-3.5 Hz). Against the
+// experiment (19 mm) the frozen liquid over-predicts by about a third; the spec's 19 mm +- 30 % acceptance is
+// for the sloshing-coupled run, which needs solvers/slosh, so it is only reported here.
+TEST(FlexJob, Spinup60RpmExampleOscillatesAboutStaticFlare) {
+  const JobKind* k = find_job_kind(fsdyn::v1::RunSpec::kFlex);
+  fsdyn::v1::RunSpec spec;
+  for (const auto& ex : fsdyn::examples::embedded_examples())
+    if (ex.name == "flex/spinup_60rpm") spec = parse(ex.json);
+  ASSERT_TRUE(spec.has_flex());
+  MemoryContext ctx;
+  ASSERT_EQ(k->run(spec, ctx).status, SolverStatus::kCompleted);
+  fsdyn::v1::RunSpec modal = spec;
+  modal.mutable_flex()->set_analysis(fsdyn::v1::FlexSpec::MODAL);
+  modal.mutable_flex()->mutable_modal()->set_spin_rate(spec.flex().spin().rate());
+  MemoryContext mctx;
+  ASSERT_EQ(k->run(modal, mctx).status, SolverStatus::kCompleted);
+  const double static_radial = mctx.summary("tank1.static_radial").number;
+  const auto r = ctx.series("tank1.radial");
+  const auto& t = ctx.times();
+  double mean = 0;
+  int n = 0, crossings = 0;
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (t[i] >= 2.0) mean += r[i], ++n;
+  mean /= n;
+  for (std::size_t i = 1; i < r.size(); ++i)
+    if (t[i] >= 2.0 && (r[i] - mean) * (r[i - 1] - mean) < 0) ++crossings;
+  const double hz = crossings / 2.0 / (t.back() - 2.0);
+  std::printf("spinup_60rpm: mean radial %.2f mm over the last second (static %.2f mm, experiment 19 mm), "
+              "oscillation %.2f Hz, lowest mode %.2f Hz\n", 1e3 * mean, 1e3 * static_radial, hz,
+              mctx.value("frequency", 0));
+  EXPECT_NEAR(mean, static_radial, 0.05 * static_radial);
+  EXPECT_GT(hz, 2.0);
+  EXPECT_LT(hz, 5.0);
+}
+
 TEST(FlexJob, BadSpecNamesEveryFieldPath) {
   const JobKind* k = find_job_kind(fsdyn::v1::RunSpec::kFlex);
   ASSERT_NE(k, nullptr);

@@ -79,3 +79,71 @@ TEST(Rig, C6SymmetricRigStaysSymmetric) {
 
 }  // namespace
 }  // namespace fsdyn::flex
+
+namespace fsdyn::flex {
+namespace {
+
+// G4: an elastic arm (placeholder flat bar, spec 7 item 1) adds compliance: flare frequency down, 60 rpm static
+// deflection up, monotonically as the arm gets thinner (sensitivity to the illegible section A_1).
+TEST(Rig, G4ElasticArmAddsComplianceMonotonically) {
+  double last_f = 0, last_u = 1e9;
+  std::printf("G4 arm height [mm] -> flare Hz, 60 rpm radial mm:");
+  for (double h : {0.0, 0.0254, 0.0127, 0.008}) {  // 0 = rigid arm
+    SeedRigOptions o;
+    o.rigid_arm = h == 0;
+    o.arm_height = h == 0 ? 0.0127 : h;
+    o.arm_elements = 2;
+    o.rod_elements = 4;
+    const AssembledModel am = assemble(seed_rig(o));
+    const ModalResult r0 = modal_analysis(am, 0.0, {true, true, true});
+    const ModalResult r6 = modal_analysis(am, 2 * std::numbers::pi, {true, true, true});
+    const double f = r0.modes[0].frequency_hz;
+    const double u = (am.bodies[am.body_index("tank1")].frame.translation * r6.equilibrium.tail(am.n)).x();
+    std::printf(" %.1f -> %.3f, %.2f;", 1e3 * h, f, 1e3 * u);
+    if (last_f > 0) {
+      EXPECT_LT(f, last_f) << h;
+      EXPECT_GT(u, last_u) << h;
+    }
+    last_f = f;
+    last_u = u;
+  }
+  std::printf("\n");
+}
+
+TEST(Rig, StopAndDivergenceAreReported) {
+  FlexParams p;
+  p.model = seed_rig({});
+  p.spin = {SpinProfile::Kind::kCosineRamp, 2 * std::numbers::pi, 1.0};
+  p.end_time = 1.0;
+  MemoryContext stopped;
+  stopped.request_stop();
+  const SolverOutcome s = run(p, stopped);
+  EXPECT_EQ(s.status, SolverStatus::kStopped);
+  EXPECT_GE(stopped.sample_count(), 1u);  // the initial state is recorded
+  // Seed mode spin-up beam above its first chordwise frequency grows without bound (R4): run long enough to
+  // leave the physical range and expect SOLVER_DIVERGED with the step and time, after recording.
+  FlexParams b;
+  BeamMember bm;
+  bm.name = "beam";
+  bm.length = 10;
+  bm.section = {7e10, 3000, 4e-4, 2e-7, 2e-7};
+  bm.elements = 4;
+  b.model.beams.push_back(bm);
+  b.model.joints.push_back({JointType::kClamp, "beam", {kHub}});
+  b.model.gravity = 0;
+  b.collar = true;
+  b.spin = {SpinProfile::Kind::kCosineRamp, 8.0, 1.0};  // the angular acceleration seeds the chordwise mode
+  b.integrator.dt = 0.01;
+  b.end_time = 200;
+  MemoryContext c;
+  const SolverOutcome d = run(b, c);
+  EXPECT_EQ(d.status, SolverStatus::kDiverged);
+  EXPECT_EQ(d.reason, "SOLVER_DIVERGED");
+  EXPECT_GT(d.step, 0);
+  EXPECT_NEAR(d.time, d.step * 0.01, 1e-9);
+  EXPECT_GT(c.sample_count(), 10u);
+  EXPECT_GT(std::abs(c.series("beam.tip_v").back()), 100.0);
+}
+
+}  // namespace
+}  // namespace fsdyn::flex
