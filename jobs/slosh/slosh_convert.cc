@@ -98,7 +98,7 @@ fsdyn::slosh::SloshParams to_params(const fsdyn::v1::SloshSpec& spec) {
   if (n.pressure_tolerance() != 0) p.pressure_tolerance = n.pressure_tolerance();
   if (n.max_pressure_iterations() != 0) p.max_pressure_iterations = n.max_pressure_iterations();
   if (n.max_steps() != 0) p.max_steps = n.max_steps();
-  p.threads = n.threads();
+  p.threads = n.threads() > 0 ? n.threads() : 1;
   p.steady_tolerance = n.steady_tolerance();
   p.sample_interval = spec.output().sample_interval();
   p.field_interval = spec.output().field_interval();

@@ -74,7 +74,7 @@ struct SloshParams {
   double pressure_tolerance = 1e-10;  // max |div u| h / U_ref after the projection
   int max_pressure_iterations = 200;
   int64_t max_steps = 2000000;
-  // OpenMP threads in the hot loops; 0: all cores. Default 1: on a loaded machine (several runs per core)
+  // OpenMP threads in the hot loops; 0: the OpenMP default (all cores). Default 1: on a loaded machine (several runs per core)
   // OpenMP barriers spin and 2 threads can be 100x slower (docs/slosh.md, Benchmark).
   int threads = 1;
   double steady_tolerance = 0;  // > 0: stop when max |du/dt| / (U_ref / T_ref) falls below it
