@@ -121,21 +121,20 @@ bool Swimmer::step() {
   VecX b = n_ == 0 ? VecX(q_ + dt * qdot0_) : VecX(2 * q_ - q_prev_);
   iters_ = 0;
   residual_ = std::numeric_limits<double>::infinity();
-  bool stagnated = false;
+  double previous = std::numeric_limits<double>::infinity();
   for (;;) {
     const VecX r = mom_ + ld.d1(fa, b) + f_half;
     residual_ = r.cwiseAbs().maxCoeff();
     if (!std::isfinite(residual_)) return false;
+    // Stagnation: Newton converges quadratically, so a residual that no longer halves has reached the
+    // rounding floor of R (for N = 27 after large rotations it is about 2e-12, above the default tol).
+    // Accepted only when that floor is within 100 x tol; newton_residual reports it.
+    const bool stagnated = iters_ > 0 && residual_ > 0.5 * previous && residual_ <= 100 * p_.newton_tolerance;
     if (residual_ <= p_.newton_tolerance || stagnated) break;
     if (iters_ >= p_.newton_max_iterations) return false;
-    const VecX delta = ld.d1_jacobian(fa, b).partialPivLu().solve(r);
-    b -= delta;
+    previous = residual_;
+    b -= ld.d1_jacobian(fa, b).partialPivLu().solve(r);
     ++iters_;
-    // A correction at the rounding level of the state cannot reduce R further: the residual left is the
-    // floor of the arithmetic (reached for N = 27 when |R| ~ 1e-12 is near the rounding of the momenta).
-    // Accepted only once that floor is within 100 x tol; newton_residual reports it.
-    stagnated = delta.cwiseAbs().maxCoeff() <= 8 * std::numeric_limits<double>::epsilon() * b.cwiseAbs().maxCoeff() &&
-                residual_ <= 100 * p_.newton_tolerance;
   }
   if (!b.allFinite()) return false;
   // Accept: momentum, energy, work, velocities.
