@@ -4,6 +4,8 @@
 // error of a second-order scheme is ~16x larger in h^2 terms; the bound here is 0.03.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "solvers/common/memory_context.h"
 #include "tests/slosh/ghia.h"
 #include "tests/slosh/test_cases.h"
@@ -29,6 +31,7 @@ TEST(Cavity, Re100MatchesGhia) {
   for (auto [x, ref] : v) ev = std::max(ev, std::abs(testing::cavity_v_centreline(s, x) - ref));
   EXPECT_LT(eu, 0.03);
   EXPECT_LT(ev, 0.03);
+  std::printf("B1 Re 100 on 32^2: max |u - u_Ghia| = %.4f, max |v - v_Ghia| = %.4f\n", eu, ev);
   RecordProperty("max_u_error", std::to_string(eu));
   RecordProperty("max_v_error", std::to_string(ev));
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "tests/slosh/dam_break.h"
 
@@ -21,6 +22,8 @@ TEST(DamBreak, FrontMatchesMartinMoyce) {
     EXPECT_LE(l, 0.35);
   }
   const auto [lo, hi] = std::minmax_element(leads.begin(), leads.end());
+  std::printf("B4 48^2: Martin & Moyce lead in T from %.3f to %.3f over %zu points, volume error %.1e\n", *lo, *hi,
+              leads.size(), verr);
   EXPECT_LE(*hi - *lo, 0.2);
   EXPECT_LT(verr, 1e-8);
   // Ritter's inviscid front speed bound dZ/dT <= sqrt(2) (spec 6.4).

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "solvers/slosh/slosh_solver.h"
 #include "tests/slosh/test_cases.h"
@@ -22,6 +23,7 @@ TEST(Hydrostatic, RestStaysAtRest2D) {
     ASSERT_TRUE(s.step(0.01));
     umax = std::max(umax, s.diagnostics().max_speed);
   }
+  std::printf("A1 2D: max spurious speed %.2e m/s over 1000 steps\n", umax);
   EXPECT_LT(umax, 1e-6 * std::sqrt(9.81 * 1.0));
   EXPECT_LT(std::abs(s.surface_height(0.3, 0) - eta0), 1e-6);
   EXPECT_LT(std::abs(s.diagnostics().volume_error), 1e-8);
@@ -135,6 +137,7 @@ TEST(LateralAcceleration, SteadySurfaceSlope) {
     sx += x; sy += y; sxx += x * x; sxy += x * y; ++n;
   }
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  std::printf("steady slope %.5f (expected -0.2)\n", slope);
   EXPECT_NEAR(slope, -0.2, 0.02 * 0.2);
   EXPECT_LT(std::abs(s.diagnostics().volume_error), 1e-8);
 }
