@@ -9,6 +9,7 @@
 #include "solvers/common/memory_context.h"
 #include "tests/slosh/dam_break.h"
 #include "tests/slosh/ghia.h"
+#include "tests/slosh/linear_tank.h"
 
 namespace fsdyn::slosh {
 namespace {
@@ -37,6 +38,29 @@ void cavity_check(double re, int column, double tol, double end_time) {
 
 TEST(Long, CavityRe100On128) { cavity_check(100, 1, 0.01, 40); }
 TEST(Long, CavityRe1000On128) { cavity_check(1000, 3, 0.02, 80); }
+
+// A9 at the spec's tolerance (spec 7.2: max error <= 5 % of the max amplitude, 0 < t <= 6 s) on 128 x 96:
+// antisymmetric part of the wall elevations against the modal solution (see sloshing_test.cc).
+TEST(Long, ForcedTankOn128MeetsSpecTolerance) {
+  auto p = testing::water_tank(1, 0.75, 0.5, 128, 96);
+  const double w = 0.5 * testing::tank_omega(1, 1, 0.5), A = 0.01;
+  p.motion.acceleration[0] = ScalarProfile::sine(A * 9.81, w);
+  p.max_dt = 0.0025;
+  SloshSolver s(p);
+  const double xl = 0.5 / 128, xr = 1 - 0.5 / 128;
+  double err = 0, amp = 0;
+  while (s.time() < 6.0 - 1e-9) {
+    ASSERT_TRUE(s.step(6.0 - s.time()));
+    const double el = s.surface_height(xl, 0) - 0.5, er = s.surface_height(xr, 0) - 0.5;
+    const double al = testing::forced_tank_eta(xl - 0.5, s.time(), A, w, 1, 0.5);
+    const double ar = testing::forced_tank_eta(xr - 0.5, s.time(), A, w, 1, 0.5);
+    err = std::max(err, std::abs(0.5 * (el - er) - 0.5 * (al - ar)));
+    amp = std::max({amp, std::abs(al), std::abs(ar)});
+  }
+  std::printf("A9 128x96: max error %.1f %% of the amplitude\n", 100 * err / amp);
+  EXPECT_LE(err, 0.05 * amp);
+  EXPECT_LT(std::abs(s.diagnostics().volume_error), 1e-8);
+}
 
 TEST(Long, DamBreakGridConvergence) {
   std::vector<std::vector<std::pair<double, double>>> runs;
