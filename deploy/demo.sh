@@ -22,20 +22,23 @@ export FSDYN_ADDR=127.0.0.1:$grpc_port
 echo "== fsdynd is up: gRPC $FSDYN_ADDR, HTTP http://127.0.0.1:$http_port, database $db"
 
 # Submits an example, waits for it, prints the run (with its summary) and a decimated look at two channels:
-# the first channels whose names start with one of the given prefixes.
+# the given channels that the run has (else its first two).
 run_case() {
   local example=$1 prefixes=$2
   echo
   echo "== fsdyn submit --example $example --wait"
   local json id channels
-  json=$("$fsdyn" submit --example "$example" --wait -o json) || true
+  if ! json=$("$fsdyn" submit --example "$example" --wait -o json); then
+    echo "demo: the run of $example did not succeed"
+    return 1
+  fi
   id=$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["id"])' "$json")
   "$fsdyn" get "$id"
   channels=$(python3 - "$json" "$prefixes" <<'PY'
 import json, sys
 run = json.loads(sys.argv[1]); prefixes = sys.argv[2].split(",")
 names = [c["name"] for c in run.get("channels", [])]
-pick = [n for p in prefixes for n in names if n.startswith(p)][:2] or names[:2]
+pick = [p for p in prefixes if p in names] or names[:2]
 print(",".join(dict.fromkeys(pick)))
 PY
 )
@@ -43,13 +46,10 @@ PY
   "$fsdyn" history "$id" --channels "$channels" --max-points 8 --format csv
 }
 
+# The seed's nominal rig (run S2): its motion after the 0.05 rad tilt, and its stability summary.
 run_case rig/seed_nominal "lambda1,beta"
-for slosh_case in slosh/seed_i3_demo slosh/seed_i3_coarse; do
-  if "$fsdyn" examples list | grep -q "$slosh_case\b"; then
-    run_case "$slosh_case" "h_wall"
-    break
-  fi
-done
+# A stability map over the seed's upper-body inertia, computed in parallel on the worker.
+run_case rig/sweep_s3_iyy "max_real_part,verdict"
 echo
 echo "== the same run over HTTP/JSON: curl http://127.0.0.1:$http_port/v1/runs?page_size=2"
 python3 - "$http_port" <<'PY'

@@ -6,6 +6,7 @@
 
 #include "jobs/kinds.h"
 #include "server/log.h"
+#include "server/run_convert.h"
 
 namespace fsdyn::server {
 
@@ -137,9 +138,18 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
       outcome = SolverOutcome::failed("STORAGE_ERROR", ex.what(), outcome.step, outcome.time);
     }
     switch (outcome.status) {
-      case SolverStatus::kCompleted:
+      case SolverStatus::kCompleted: {
         state = storage::RunState::kSucceeded;
+        // A solver that reported no (or partial) progress still ends at 100 %.
+        storage::Progress done;
+        done.sim_time = outcome.time;
+        done.fraction = 1.0;
+        done.step = outcome.step;
+        done.eta_seconds = 0;
+        done.update_time = now_micros();
+        store_.update_progress(run.id, done);
         break;
+      }
       case SolverStatus::kStopped:
         switch (signal->reason()) {
           case StopReason::kCancel:
@@ -183,9 +193,13 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
     running_.erase(run.id);
   }
   if (requeue) {
-    store_.requeue_run(run.id, "requeued: server shut down while the run was RUNNING");
-    log_event(LogLevel::kInfo, "run_requeued", {{"run", run.id}, {"reason", "shutdown"}});
-    return;
+    if (store_.requeue_run(run.id, "requeued: server shut down while the run was RUNNING").ok()) {
+      log_event(LogLevel::kInfo, "run_requeued", {{"run", run.id}, {"reason", "shutdown"}});
+      return;
+    }
+    // requeue_run refuses a CANCELLING run (cancelled during the drain): end it CANCELLED, do not rerun it.
+    state = storage::RunState::kCancelled;
+    error = make_error(grpc::StatusCode::CANCELLED, "CANCELLED", "cancelled while the server shut down", 0, 0);
   }
   fsdyn::v1::Run holder;
   *holder.mutable_summary() = ctx.summary();

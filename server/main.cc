@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <malloc.h>
 #include <pthread.h>
 
 #include <CLI/CLI.hpp>
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
   cfg.default_wall_time = std::chrono::milliseconds(static_cast<int64_t>(default_wall * 1000));
   cfg.limits.max_wall_time = std::chrono::milliseconds(static_cast<int64_t>(max_wall * 1000));
 
+  // Result streams and history reads allocate large sample buffers batch after batch; keep freed memory in
+  // the process instead of trimming it back to the kernel each time (docs/storage.md, read figures).
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   // SIGTERM and SIGINT are blocked in every thread (set before any starts) and taken by sigwait below.
   std::signal(SIGPIPE, SIG_IGN);
   sigset_t stop_signals;

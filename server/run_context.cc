@@ -24,8 +24,9 @@ void RunContext::declare_channels(std::vector<ChannelInfo> channels) {
   records.reserve(channels.size());
   for (auto& c : channels) records.push_back({c.name, c.unit, c.description, 0});
   channel_count_ = records.size();
-  writer_ = store_.begin_results(run_id_, records);
-  if (!writer_) throw std::runtime_error("store refused to start results of run " + run_id_);
+  storage::Status st;
+  writer_ = store_.begin_results(run_id_, records, &st);
+  if (!writer_) throw std::runtime_error("store refused to start results of run " + run_id_ + ": " + st.message);
 }
 
 void RunContext::record(double t, std::span<const double> values) {

@@ -18,15 +18,24 @@ ServerApp::ServerApp(ServerConfig config) : config_(std::move(config)) {}
 ServerApp::~ServerApp() { shutdown(); }
 
 bool ServerApp::start(std::string* error) {
-  if (config_.db_path.empty()) config_.db_path = storage::default_database_path();
   storage::Status st;
+  if (config_.db_path.empty()) {
+    config_.db_path = storage::default_database_path(&st);
+    if (!st.ok()) {
+      *error = st.message;
+      return false;
+    }
+  }
   store_ = storage::Store::open(config_.db_path, storage::StoreOptions{}, &st);
   if (!store_) {
     *error = "cannot open database " + config_.db_path + ": " + st.message;
     return false;
   }
-  for (const auto& id : store_->requeue_interrupted_runs())
+  std::vector<std::string> cancelled_at_start;
+  for (const auto& id : store_->requeue_interrupted_runs(&cancelled_at_start))
     log_event(LogLevel::kWarn, "run_requeued", {{"run", id}, {"reason", "found RUNNING at start-up (previous process ended mid-run)"}});
+  for (const auto& id : cancelled_at_start)
+    log_event(LogLevel::kWarn, "run_cancelled", {{"run", id}, {"reason", "found CANCELLING at start-up: cancelled, not rerun"}});
 
   ExecutorOptions eo;
   eo.workers = config_.workers > 0 ? config_.workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -182,7 +182,7 @@ TEST_F(RunServiceTest, RunCompletesAndStreamsEverySampleOnceWithResume) {
   EXPECT_EQ(bad.error().field_violations.at(0).field, "channels[0]");
 }
 
-TEST_F(RunServiceTest, CancelQueuedRunEndsItAndCancelOfEndedRunIsRefused) {
+TEST_F(RunServiceTest, CancelOfQueuedRunEndsItIdempotentlyAndDeleteRemovesIt) {
   fsdyn::v1::CreateRunRequest req;
   req.set_example("rig/seed_nominal");
   auto created = service_->create_run(req);  // executor not started: stays QUEUED
