@@ -37,13 +37,13 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 test: build
-	cd $(BUILD_DIR) && ctest -L 'unit|validation|integration' --output-on-failure -j 2 --timeout 600
+	cd $(BUILD_DIR) && OMP_WAIT_POLICY=PASSIVE ctest -L 'unit|validation|integration' --output-on-failure -j 2 --timeout 600
 
 demo: build
 	@bash deploy/demo.sh $(BUILD_DIR)
 
 validate: build
-	cd $(BUILD_DIR) && ctest -L long --output-on-failure --timeout 3600
+	cd $(BUILD_DIR) && OMP_WAIT_POLICY=PASSIVE ctest -L long --output-on-failure --timeout 3600
 
 bench: build
 	@bash bench/run_all.sh $(BUILD_DIR)
