@@ -129,7 +129,7 @@ TEST_F(GrpcTest, ListExamplesHaveMatchingKinds) {
         e.spec(), e.spec().GetDescriptor()->FindOneofByName("kind"));
     ASSERT_NE(field, nullptr) << e.name();
     EXPECT_EQ(field->name(), e.kind()) << e.name();
-    EXPECT_EQ(e.name().rfind(e.kind() + "/", 0), 0u) << e.name();
+    // The name's folder is the solver's (rig/sweep_* is a sweep), so only the oneof is checked against kind.
   }
 }
 

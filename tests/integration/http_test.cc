@@ -200,6 +200,9 @@ TEST_F(HttpTest, NdjsonStreamEndsWithTerminalRun) {
   EXPECT_EQ(samples, expected);
 }
 
+// A data message names its channel; heartbeats and the terminal message have none (or "").
+bool is_data(const json& msg) { return !msg.value("channel", std::string()).empty(); }
+
 // Parses an SSE body into (id, data) events.
 std::vector<std::pair<long long, json>> parse_sse(const std::string& body) {
   std::vector<std::pair<long long, json>> events;
@@ -231,7 +234,7 @@ TEST_F(HttpTest, SseResumesFromLastEventId) {
   const auto all = parse_sse(res->body);
   std::vector<long long> data_ids;
   for (const auto& [id, msg] : all)
-    if (msg.contains("channel")) data_ids.push_back(id);
+    if (is_data(msg)) data_ids.push_back(id);
   ASSERT_GE(data_ids.size(), 2u);
   for (size_t i = 1; i < data_ids.size(); ++i) EXPECT_GT(data_ids[i], data_ids[i - 1]);
   EXPECT_TRUE(all.back().second.contains("run"));
@@ -241,13 +244,13 @@ TEST_F(HttpTest, SseResumesFromLastEventId) {
   ASSERT_TRUE(resumed);
   std::vector<long long> rest;
   for (const auto& [id, msg] : parse_sse(resumed->body))
-    if (msg.contains("channel")) rest.push_back(id);
+    if (is_data(msg)) rest.push_back(id);
   EXPECT_EQ(rest, std::vector<long long>(std::upper_bound(data_ids.begin(), data_ids.end(), mid), data_ids.end()));
 
   auto by_query = http_->Get((path + "&after_seq=" + std::to_string(mid)).c_str());
   ASSERT_TRUE(by_query);
   size_t n = 0;
-  for (const auto& [id, msg] : parse_sse(by_query->body)) n += msg.contains("channel") ? 1 : 0;
+  for (const auto& [id, msg] : parse_sse(by_query->body)) n += is_data(msg) ? 1 : 0;
   EXPECT_EQ(n, rest.size());
 }
 
