@@ -31,7 +31,7 @@ add_custom_command(
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 add_custom_target(fsdyn_proto_descriptor ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/fsdyn.desc)
 
-add_library(fsdyn_proto STATIC ${FSDYN_PROTO_SRCS})
-target_include_directories(fsdyn_proto PUBLIC ${FSDYN_PROTO_OUT})
+add_library(fsdyn_proto STATIC ${FSDYN_PROTO_SRCS} ${CMAKE_CURRENT_SOURCE_DIR}/status_code_name.cc)
+target_include_directories(fsdyn_proto PUBLIC ${FSDYN_PROTO_OUT} ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsdyn_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
 target_compile_options(fsdyn_proto PRIVATE -w)

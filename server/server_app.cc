@@ -63,6 +63,8 @@ bool ServerApp::start(std::string* error) {
     *error = "cannot listen for gRPC on " + config_.host + ":" + std::to_string(config_.grpc_port);
     return false;
   }
+  // Health by service name as well as for the whole server ("") (grpc doc/health-checking.md).
+  for (const char* name : {"fsdyn.v1.Runs", "fsdyn.v1.Analysis"}) grpc_server_->GetHealthCheckService()->SetServingStatus(name, true);
   if (config_.http_port >= 0) {
     HttpOptions ho;
     ho.host = config_.host;
