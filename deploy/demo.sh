@@ -51,7 +51,7 @@ run_case rig/seed_nominal "lambda1,beta"
 # A stability map over the seed's upper-body inertia, computed in parallel on the worker.
 run_case rig/sweep_s3_iyy "max_real_part,verdict"
 echo
-echo "== the same run over HTTP/JSON: curl http://127.0.0.1:$http_port/v1/runs?page_size=2"
+echo "== the same run over HTTP/JSON: curl http://127.0.0.1:$http_port/v1/runs?page_size=5"
 python3 - "$http_port" <<'PY'
 import json, sys, urllib.request
 port = sys.argv[1]
