@@ -17,22 +17,12 @@ namespace {
 
 using nlohmann::json;
 
-class CliTest : public ::testing::Test {
+class CliTest : public SharedServerSuite {
  protected:
-  static void SetUpTestSuite() {
-    h_ = new Harness();
-    if (!h_->start()) return;
-    ex_ = new std::optional<fsdyn::v1::Example>(h_->example_of("rig"));
-  }
-  static void TearDownTestSuite() {
-    delete ex_;
-    delete h_;
-    ex_ = nullptr;
-    h_ = nullptr;
-  }
   void SetUp() override {
-    if (h_ == nullptr || !h_->server().running()) GTEST_SKIP() << "fsdynd did not start";
-    if (!ex_ || !*ex_) GTEST_SKIP() << "no rig example on this server: rig kind not built yet";
+    SharedServerSuite::SetUp();
+    if (IsSkipped()) return;
+    if (!have_rig()) GTEST_SKIP() << "no rig example on this server: rig kind not built yet";
   }
 
   // Runs `fsdyn --addr <server> args...`.
@@ -48,11 +38,7 @@ class CliTest : public ::testing::Test {
   }
   const std::string& example_name() const { return (*ex_)->name(); }
 
-  static Harness* h_;
-  static std::optional<fsdyn::v1::Example>* ex_;
 };
-Harness* CliTest::h_ = nullptr;
-std::optional<fsdyn::v1::Example>* CliTest::ex_ = nullptr;
 
 json parse(const std::string& text) { return json::parse(text); }
 

@@ -20,23 +20,8 @@ namespace {
 using fsdyn::client::decode_status;
 using RunMsg = fsdyn::v1::Run;
 
-class GrpcTest : public ::testing::Test {
+class GrpcTest : public SharedServerSuite {
  protected:
-  static void SetUpTestSuite() {
-    h_ = new Harness();
-    if (h_->start()) ex_ = new std::optional<fsdyn::v1::Example>(h_->example_of("rig"));
-  }
-  static void TearDownTestSuite() {
-    delete ex_;
-    delete h_;
-    ex_ = nullptr;
-    h_ = nullptr;
-  }
-  void SetUp() override {
-    if (h_ == nullptr || !h_->server().running()) GTEST_SKIP() << "fsdynd did not start";
-  }
-  bool have_rig() const { return ex_ != nullptr && ex_->has_value(); }
-  const fsdyn::v1::Example& ex() const { return **ex_; }
   fsdyn::v1::Runs::Stub& runs() { return h_->conn().runs(); }
   std::unique_ptr<grpc::ClientContext> ctx(int ms = 0) { return h_->conn().context(std::chrono::milliseconds(ms)); }
 
@@ -65,12 +50,7 @@ class GrpcTest : public ::testing::Test {
     EXPECT_TRUE(s.ok()) << s.error_message();
     return out;
   }
-
-  static Harness* h_;
-  static std::optional<fsdyn::v1::Example>* ex_;
 };
-Harness* GrpcTest::h_ = nullptr;
-std::optional<fsdyn::v1::Example>* GrpcTest::ex_ = nullptr;
 
 #define REQUIRE_RIG() \
   if (!have_rig()) GTEST_SKIP() << "no rig example on this server: rig kind not built yet"

@@ -67,4 +67,29 @@ class Harness {
 
 bool is_terminal(fsdyn::v1::Run::State s);
 
+
+// A test suite whose tests share one fsdynd, started once for the suite, and the server's rig example when it
+// has one. GoogleTest runs suites one after another, so the shared statics serve each suite in turn.
+class SharedServerSuite : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    h_ = new Harness();
+    if (h_->start()) ex_ = new std::optional<fsdyn::v1::Example>(h_->example_of("rig"));
+  }
+  static void TearDownTestSuite() {
+    delete ex_;
+    delete h_;
+    ex_ = nullptr;
+    h_ = nullptr;
+  }
+  void SetUp() override {
+    if (h_ == nullptr || !h_->server().running()) GTEST_SKIP() << "fsdynd did not start";
+  }
+  bool have_rig() const { return ex_ != nullptr && ex_->has_value(); }
+  const fsdyn::v1::Example& ex() const { return **ex_; }
+
+  inline static Harness* h_ = nullptr;
+  inline static std::optional<fsdyn::v1::Example>* ex_ = nullptr;
+};
+
 }  // namespace fsdyn::integration

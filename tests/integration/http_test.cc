@@ -16,26 +16,15 @@ namespace {
 
 using nlohmann::json;
 
-class HttpTest : public ::testing::Test {
+class HttpTest : public SharedServerSuite {
  protected:
-  static void SetUpTestSuite() {
-    h_ = new Harness();
-    if (h_->start()) ex_ = new std::optional<fsdyn::v1::Example>(h_->example_of("rig"));
-  }
-  static void TearDownTestSuite() {
-    delete ex_;
-    delete h_;
-    ex_ = nullptr;
-    h_ = nullptr;
-  }
   void SetUp() override {
-    if (h_ == nullptr || !h_->server().running()) GTEST_SKIP() << "fsdynd did not start";
+    SharedServerSuite::SetUp();
+    if (IsSkipped()) return;
     if (h_->server().http_port() <= 0) GTEST_SKIP() << "HTTP gateway is off";
     http_ = std::make_unique<httplib::Client>("127.0.0.1", h_->server().http_port());
     http_->set_read_timeout(60, 0);
   }
-  bool have_rig() const { return ex_ != nullptr && ex_->has_value(); }
-  const fsdyn::v1::Example& ex() const { return **ex_; }
 
   json post_json(const std::string& path, const json& body, int expect_status = 200) {
     auto res = http_->Post(path.c_str(), body.dump(), "application/json");
@@ -61,12 +50,8 @@ class HttpTest : public ::testing::Test {
     return run;
   }
 
-  static Harness* h_;
-  static std::optional<fsdyn::v1::Example>* ex_;
   std::unique_ptr<httplib::Client> http_;
 };
-Harness* HttpTest::h_ = nullptr;
-std::optional<fsdyn::v1::Example>* HttpTest::ex_ = nullptr;
 
 #define REQUIRE_RIG() \
   if (!have_rig()) GTEST_SKIP() << "no rig example on this server: rig kind not built yet"
