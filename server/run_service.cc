@@ -52,6 +52,20 @@ bool valid_label_key(const std::string& k) {
   return std::all_of(k.begin(), k.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.'; });
 }
 
+// Indexes of the requested channel names in a run's channels; each unknown name is a violation
+// "channels[i]". Requested names must be non-empty (an empty list means "all" to both callers).
+std::vector<FieldViolation> channel_indexes(const std::vector<storage::ChannelRecord>& channels,
+                                            const google::protobuf::RepeatedPtrField<std::string>& names,
+                                            std::vector<int>* indexes) {
+  std::vector<FieldViolation> bad;
+  for (int i = 0; i < names.size(); ++i) {
+    auto it = std::find_if(channels.begin(), channels.end(), [&](const auto& c) { return c.name == names.Get(i); });
+    if (it == channels.end()) bad.push_back({"channels[" + std::to_string(i) + "]", "run has no channel '" + names.Get(i) + "'"});
+    else indexes->push_back(static_cast<int>(it - channels.begin()));
+  }
+  return bad;
+}
+
 ApiResult<fsdyn::v1::Run> load_run(storage::Store& store, const std::string& name) {
   const std::string id = run_id_of(name);
   if (id.empty()) return ApiError::invalid_argument("id: must be set", {{"id", "must be set"}});
@@ -243,12 +257,7 @@ std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunRes
   auto resolve = [&]() -> std::optional<ApiError> {
     channels = store_.channels(id);
     if (filter_resolved || channels.empty()) return std::nullopt;
-    std::vector<FieldViolation> bad;
-    for (int i = 0; i < request.channels_size(); ++i) {
-      auto it = std::find_if(channels.begin(), channels.end(), [&](const auto& c) { return c.name == request.channels(i); });
-      if (it == channels.end()) bad.push_back({"channels[" + std::to_string(i) + "]", "run has no channel '" + request.channels(i) + "'"});
-      else filter.push_back(static_cast<int>(it - channels.begin()));
-    }
+    auto bad = channel_indexes(channels, request.channels(), &filter);
     if (!bad.empty()) return ApiError::invalid_argument("unknown channel", bad);
     filter_resolved = true;
     return std::nullopt;
@@ -320,11 +329,7 @@ ApiResult<fsdyn::v1::TimeHistory> RunService::read_time_history(const fsdyn::v1:
   if (request.channels().empty()) {
     for (size_t i = 0; i < channels.size(); ++i) wanted.push_back(static_cast<int>(i));
   } else {
-    for (int i = 0; i < request.channels_size(); ++i) {
-      auto it = std::find_if(channels.begin(), channels.end(), [&](const auto& c) { return c.name == request.channels(i); });
-      if (it == channels.end()) bad.push_back({"channels[" + std::to_string(i) + "]", "run has no channel '" + request.channels(i) + "'"});
-      else wanted.push_back(static_cast<int>(it - channels.begin()));
-    }
+    bad = channel_indexes(channels, request.channels(), &wanted);
   }
   if (!bad.empty()) return ApiError::invalid_argument("unknown channel", bad);
   fsdyn::v1::TimeHistory out;
