@@ -53,7 +53,9 @@ void validate_tank(const SloshSpec& s, FieldViolations& v) {
   v.require_positive("end_time", s.end_time());
   if (s.grid().nx() < 0 || s.grid().nx() > 256)
     v.add("grid.nx", "cells per tank radius must be in [0, 256] (0: default 16), got " + std::to_string(s.grid().nx()));
-  if (s.surface_tension() != 0) v.add("surface_tension", "surface tension is not implemented; must be 0");
+  // Surface tension is implemented for box containers; the curved-tank runs (slosh_tank) do not pass it on.
+  if (s.surface_tension() != 0)
+    v.add("surface_tension", "surface tension is supported in box containers only (not sphere/cylinder); must be 0");
 }
 
 // --- box containers (this part) ---

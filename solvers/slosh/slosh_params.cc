@@ -1,7 +1,9 @@
+#include <algorithm>
 #include <cmath>
 #include <regex>
 
 #include "solvers/slosh/slosh_params.h"
+#include "solvers/slosh/surface_tension.h"
 
 namespace fsdyn::slosh {
 namespace {
@@ -69,8 +71,16 @@ void SloshParams::validate(FieldViolations& v) const {
   if (std::isfinite(liquid.density) && std::isfinite(gas.density) && gas.density > liquid.density)
     v.add("gas.density", "must not exceed liquid.density (" + FieldViolations::format(liquid.density) + "), got " +
                              FieldViolations::format(gas.density));
-  if (v.require_non_negative("surface_tension", surface_tension) && surface_tension > 0)
-    v.add("surface_tension", "surface tension is not implemented in this solver version; must be 0");
+  if (v.require_non_negative("surface_tension", surface_tension) && surface_tension > 0 && grid_ok &&
+      std::isfinite(liquid.density) && std::isfinite(gas.density) && std::isfinite(min_dt)) {
+    // The capillary limit (Brackbill et al. 1992) on the finest spacing must leave room above min_dt.
+    const double hmin = three_d ? std::min({h[0], h[1], h[2]}) : std::min(h[0], h[1]);
+    const double dt_cap = capillary_dt(hmin, liquid.density, gas.density, surface_tension);
+    if (dt_cap < min_dt)
+      v.add("surface_tension", "the capillary time-step limit " + FieldViolations::format(dt_cap) +
+                                   " s on this grid is below numerics.min_dt (" + FieldViolations::format(min_dt) +
+                                   "); got " + FieldViolations::format(surface_tension) + " N/m");
+  }
 
   if (!initial_volume_fraction.empty() && grid_ok && initial_volume_fraction.size() != box.cell_count())
     v.add("fill", "initial volume fraction has " + std::to_string(initial_volume_fraction.size()) +

@@ -55,7 +55,12 @@ struct SloshParams {
   std::optional<CutCellGeometry> geometry;     // curved tanks (issue 6); a box fills the grid when empty
   Fluid liquid{1000, 1e-3};
   Fluid gas{1.2, 1.8e-5};
-  double surface_tension = 0;                  // N/m; must be 0 (not implemented, see docs/slosh.md)
+  // Surface tension coefficient, N/m (0: none). Height-function curvature, balanced-force CSF and the
+  // capillary time-step limit (surface_tension.h); the limit must stay above min_dt on this grid.
+  double surface_tension = 0;
+  // Verification only (not in the proto): the interface curvature (1/m) at interface-cell centres instead
+  // of the height functions, e.g. the exact 1/R of a static drop (tests/slosh/surface_tension_test.cc).
+  std::function<double(const Vec3&)> prescribed_curvature;
   Fill fill;
   // Walls in the order x-, x+, y-, y+, z-, z+.
   std::array<Wall, 6> walls{};

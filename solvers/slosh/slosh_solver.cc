@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solvers/slosh/surface_tension.h"
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -252,6 +254,11 @@ void SloshSolver::project(double dt, const MotionState& ms) {
   std::vector<double> rho_c(grid_.cell_count()), phi_c;
   for (std::size_t q = 0; q < rho_c.size(); ++q) rho_c[q] = cell_density(q);
   for (int d = 0; d < 3; ++d) t[d].assign(grid_.face_count(d), 0.0);
+  // Surface tension at faces with the same difference as grad p_d (balanced force, surface_tension.h).
+  std::array<std::vector<double>, 3> fst;
+  if (params_.surface_tension > 0)
+    fst = surface_tension_force(grid_, c_, interface_curvature(grid_, c_, params_.prescribed_curvature),
+                                params_.surface_tension);
   for (int d = 0; d < dim; ++d) {
     const int f0 = grid_.fn(d, 0), f1 = grid_.fn(d, 1), f2 = grid_.fn(d, 2);
     const std::size_t cs = grid_.cell_stride(d);
@@ -267,6 +274,7 @@ void SloshSolver::project(double dt, const MotionState& ms) {
           // Balanced-force potential term Phi_f (rho_R - rho_L) / h / rho_f (spec 8.2 item 5).
           const double phi = body_potential(ms, face_centre(d, i, j, k), phi_ref_);
           u_[d][f] += dt * phi * (rho_c[hi] - rho_c[lo]) / (hd * rf);
+          if (!fst[d].empty()) u_[d][f] += dt * fst[d][f] / rf;
           t[d][f] = dt * grid_.aperture(d, f) * area / (rf * hd);
         }
   }
@@ -331,6 +339,8 @@ double SloshSolver::stable_dt() const {
   if (b > 0) dt = std::min(dt, std::sqrt(2 * params_.cfl * hmin / b));
   // Coriolis (explicit): Omega dt <= 0.2.
   if (w > 0) dt = std::min(dt, 0.2 / w);
+  // Capillary waves (explicit surface tension): Brackbill et al. 1992.
+  dt = std::min(dt, capillary_dt(grid_, params_.liquid.density, params_.gas.density, params_.surface_tension));
   return std::min(dt, params_.max_dt);
 }
 

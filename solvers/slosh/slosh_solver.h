@@ -2,7 +2,7 @@
 // container frame on a staggered Cartesian grid (issue 5; specs/seed-sloshing-cfd.md 1.2 and 8.2).
 //
 // One step (t -> t + dt), in this order:
-//   1. dt from the advective (CFL), body-force, rotation and output-time limits;
+//   1. dt from the advective (CFL), body-force, rotation, capillary and output-time limits;
 //   2. geometric VOF with PLIC (Youngs normals), direction-split with the conservative Weymouth & Yue
 //      (J. Comput. Phys. 229 (2010) 2853) divergence term: volume is conserved to the projection tolerance;
 //   3. mass-momentum consistent advection on the staggered control volumes (Nangia, Patankar & Bhalla,
@@ -14,7 +14,8 @@
 //      "p = p_d + rho Phi" has the opposite sign of its own Phi, see docs/slosh.md);
 //   5. implicit viscosity (backward Euler, div(mu grad u) implicit, the transpose part explicit), solved
 //      per component by Jacobi-preconditioned CG;
-//   6. projection: div(dt/rho_f grad p_d) = div(u*) by MG-preconditioned CG (pressure_solver.h).
+//   6. projection: div(dt/rho_f grad p_d) = div(u*) by MG-preconditioned CG (pressure_solver.h); the
+//      surface-tension face force (surface_tension.h) is added to u* with the same difference as grad p_d.
 // Every volume, flux and force is weighted by the cut-cell geometry (cell_open, face apertures).
 //
 // Thread safety: one instance per run; uses OpenMP threads (params.threads) inside a step.

@@ -7,7 +7,8 @@ function(fsdyn_slosh_test name label)
 endfunction()
 
 fsdyn_slosh_test(slosh_unit_test unit plic_test.cc pressure_solver_test.cc motion_test.cc params_test.cc run_test.cc)
-fsdyn_slosh_test(slosh_validation_test validation cavity_test.cc hydrostatic_test.cc sloshing_test.cc dam_break_test.cc)
+fsdyn_slosh_test(slosh_validation_test validation cavity_test.cc hydrostatic_test.cc sloshing_test.cc dam_break_test.cc
+                 surface_tension_test.cc)
 target_compile_definitions(slosh_validation_test PRIVATE FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 fsdyn_slosh_test(slosh_long_test long long_test.cc)
 target_compile_definitions(slosh_long_test PRIVATE FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "solvers/slosh/slosh_params.h"
+#include "solvers/slosh/surface_tension.h"
 #include "tests/slosh/test_cases.h"
 
 namespace fsdyn::slosh {
@@ -45,10 +46,25 @@ TEST(SloshParams, ChecksFillAndProbesAgainstTheContainer) {
   p.fill.level = 0.8;
   p.probes = {{"r", 1.5, 0}, {"r", 0.5, 0}};
   p.end_time = 0;
-  p.surface_tension = 0.07;
+  p.surface_tension = -0.07;
   const auto f = fields_of(p);
   for (const char* want : {"fill.depth", "probes[0].x", "probes[1].name", "end_time", "surface_tension"})
     EXPECT_TRUE(f.count(want)) << want;
+}
+
+// Surface tension is accepted; one whose capillary limit (Brackbill et al. 1992, eq. 61:
+// sqrt((rho_l + rho_g) h^3 / (4 pi sigma)), 0.0658 s for water/air, sigma 0.07 N/m, h = 1/64 m) falls below
+// numerics.min_dt is refused.
+TEST(SloshParams, SurfaceTensionAndTheCapillaryLimit) {
+  auto p = testing::water_tank(1, 0.75, 0.5, 64, 48);
+  p.surface_tension = 0.07;
+  EXPECT_TRUE(fields_of(p).empty());
+  const double h = 1.0 / 64, want = std::sqrt((998 + 1.2) * h * h * h / (4 * M_PI * 0.07));
+  EXPECT_NEAR(capillary_dt(h, 998, 1.2, 0.07), want, 1e-15);
+  p.min_dt = 2 * want;
+  EXPECT_TRUE(fields_of(p).count("surface_tension"));
+  p.min_dt = 0.5 * want;
+  EXPECT_TRUE(fields_of(p).empty());
 }
 
 }  // namespace
