@@ -168,9 +168,9 @@ void PressureSolver::vcycle(int li) {
 }
 
 void PressureSolver::precondition(const std::vector<double>& r, std::vector<double>& z) {
-  levels_[0].b = r;
+  std::copy(r.begin(), r.end(), levels_[0].b.begin());
   vcycle(0);
-  z = levels_[0].x;
+  std::copy(levels_[0].x.begin(), levels_[0].x.end(), z.begin());
 }
 
 PressureSolveStats PressureSolver::solve(std::vector<double> b, std::vector<double>& p, double abs_tol,
@@ -184,7 +184,14 @@ PressureSolveStats PressureSolver::solve(std::vector<double> b, std::vector<doub
   const double mean = active ? sum / double(active) : 0.0;
   for (std::size_t c = 0; c < n; ++c) b[c] = f.diag[c] > 0 ? b[c] - mean : 0.0;
 
-  std::vector<double> r(n), z(n), q(n), ap(n);
+  r_.resize(n);
+  z_.resize(n);
+  q_.resize(n);
+  ap_.resize(n);
+  std::vector<double>& r = r_;
+  std::vector<double>& z = z_;
+  std::vector<double>& q = q_;
+  std::vector<double>& ap = ap_;
   apply(p, ap);
   double rmax = 0;
   for (std::size_t c = 0; c < n; ++c) {
@@ -195,7 +202,7 @@ PressureSolveStats PressureSolver::solve(std::vector<double> b, std::vector<doub
   st.residual = rmax;
   if (rmax <= abs_tol) { st.converged = true; return st; }
   precondition(r, z);
-  q = z;
+  std::copy(z.begin(), z.end(), q.begin());
   double rz = 0;
 #pragma omp parallel for reduction(+ : rz)
   for (std::size_t c = 0; c < n; ++c) rz += r[c] * z[c];

@@ -66,6 +66,9 @@ class PressureSolver {
 
   int dim_;
   std::vector<Level> levels_;
+  // CG work arrays, kept between solves: allocating and zeroing four cell arrays per step cost ~5 % of a
+  // tank step (perf, 12 cells per radius).
+  std::vector<double> r_, z_, q_, ap_;
 };
 
 }  // namespace fsdyn::slosh

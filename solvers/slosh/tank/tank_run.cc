@@ -32,7 +32,7 @@ SloshParams make_tank_params(const TankRunSpec& s) {
   p.motion = spin_up_motion(s.spin_up, s.end_time);
   p.end_time = s.end_time;
   p.cfl = s.cfl;
-  p.threads = s.threads;
+  p.threads = s.threads > 0 ? s.threads : 1;
   p.sample_interval = s.sample_interval;
   return p;
 }
