@@ -1,0 +1,18 @@
+# Tests of fsdyn_results (docs/results.md): plot geometry read back from the PNG with cairo, comparisons
+# against synthetic references with known shifts, exports read back with independent readers (h5dump, the
+# HDF5 library, Python's xml.etree for VTK).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RESULTS_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(RESULTS_TEST_HDF5 REQUIRED IMPORTED_TARGET hdf5)
+find_program(H5DUMP h5dump)
+find_package(Python3 COMPONENTS Interpreter)
+
+add_executable(results_tests
+  ticks_test.cc plot_geometry_test.cc compare_test.cc csv_table_test.cc kind_views_test.cc export_test.cc)
+target_link_libraries(results_tests PRIVATE fsdyn_results PkgConfig::RESULTS_TEST_CAIRO PkgConfig::RESULTS_TEST_HDF5
+  GTest::gtest_main)
+target_compile_definitions(results_tests PRIVATE
+  FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  FSDYN_H5DUMP="${H5DUMP}"
+  FSDYN_PYTHON="${Python3_EXECUTABLE}")
+gtest_discover_tests(results_tests PROPERTIES LABELS unit)
