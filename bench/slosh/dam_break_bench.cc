@@ -6,9 +6,17 @@
 // end time, run in this benchmark by bench/slosh/interfoam_dam_break.sh when `interFoam` is on the PATH
 // (protocol of ../shared/specs/openfoam-baseline.md 3.4: maxCo 1, no field output, per-step front probes);
 // reported: wall and CPU time of both, the ratio, and both fronts at the Martin & Moyce T points with their
-// largest difference (target: fsdyn >= 3x faster with |dZ| <= 0.05). Without OpenFOAM the recorded figure of
-// the baseline (160^2: 4.9 us/cell/step, 53 s to t = 0.35 s, section 3.5) is the anchor. CPU times matter on
-// a shared machine, where wall times depend on the load. Usage: slosh_dam_break_bench [N] [threads...]
+// largest difference (target: fsdyn >= 3x faster with |dZ| <= 0.05). Without OpenFOAM, or with
+// --interfoam=recorded, the interFoam run recorded in bench/slosh/results/interfoam_dam_break_<N>.txt (the
+// same script's output) is the anchor, and the benchmark says so. CPU times matter on a shared machine,
+// where wall times depend on the load (the benchmark prints the load average).
+//
+// Usage: slosh_dam_break_bench [N] [threads...] [--sigma=S] [--cfl=C] [--interfoam=run|recorded|skip]
+//                              [--separate]
+//   --sigma: fsdyn's surface tension (default 0.07 N/m, the interFoam tutorial's); --cfl: fsdyn's Courant
+//   number (default 0.4); --separate: also runs fsdyn with sigma = 0 and with cfl / 2 (first-order time
+//   integration), and (with --interfoam=run) interFoam with a closed lid and with sigma = 0, and prints every
+//   front difference.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,7 +34,7 @@ using namespace fsdyn::slosh;
 
 namespace {
 
-SloshParams dam(int n, int threads) {
+SloshParams dam(int n, int threads, double sigma, double cfl) {
   const double a = 0.146;
   SloshParams p;
   p.box.nx = p.box.ny = n;
@@ -39,6 +47,8 @@ SloshParams dam(int n, int threads) {
   p.fill.blocks = {LiquidBlock{{0, 0, -1}, {a, 2 * a, 1}}};
   p.motion.gravity = {0, -9.81, 0};
   p.threads = threads;
+  p.surface_tension = sigma;
+  p.cfl = cfl;
   return p;
 }
 
@@ -51,12 +61,98 @@ double front(const SloshSolver& s, double a) {
   return (last + 1) * s.grid().h(0) / a;
 }
 
-double front_at(const std::vector<std::pair<double, double>>& hist, double T) {
+using History = std::vector<std::pair<double, double>>;  // (T, Z)
+
+double front_at(const History& hist, double T) {
   for (std::size_t i = 1; i < hist.size(); ++i)
     if (hist[i].first >= T)
       return hist[i - 1].second +
              (hist[i].second - hist[i - 1].second) * (T - hist[i - 1].first) / (hist[i].first - hist[i - 1].first);
   return hist.back().second;
+}
+
+const double kA = 0.146;
+const double kMmT[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.82, 1.97, 2.20, 2.32, 2.50, 2.64, 2.82, 2.96};
+
+struct Run {
+  History front;
+  long steps = 0;
+  double wall = 0, cpu = 0;
+  bool ok = false;
+};
+
+Run run_fsdyn(int n, int threads, double sigma, double cfl, double t_end, double ts) {
+  SloshSolver s(dam(n, threads, sigma, cfl));
+  Run r;
+  r.front.emplace_back(0, front(s, kA));
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
+  long pit = 0;
+  while (s.time() < t_end - 1e-12) {
+    if (!s.step(t_end - s.time())) {
+      std::printf("fsdyn run failed: %s\n", s.failure_message().c_str());
+      return r;
+    }
+    pit += s.last_step().pressure_iterations;
+    r.front.emplace_back(s.time() * ts, front(s, kA));
+  }
+  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  r.steps = long(s.steps());
+  r.ok = true;
+  std::printf("fsdyn %dx%d sigma %.3g cfl %.2g threads %d: %ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step "
+              "(wall), %.3f (cpu), %.1f MG-PCG its/step, volume error %.2e\n",
+              n, n, sigma, cfl, threads, r.steps, r.wall, r.cpu, r.wall * 1e6 / (double(r.steps) * n * n),
+              r.cpu * 1e6 / (double(r.steps) * n * n), double(pit) / r.steps, s.diagnostics().volume_error);
+  return r;
+}
+
+// Reads interfoam_dam_break.sh's output (from a run or a recorded results file); '#' lines are comments.
+Run read_interfoam(const std::string& path) {
+  std::ifstream in(path);
+  Run r;
+  if (!in) return r;
+  std::string line;
+  r.front.emplace_back(0, 1.0);
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string key;
+    ls >> key;
+    if (key == "step_count") ls >> r.steps;
+    else if (key == "cpu_seconds") ls >> r.cpu;
+    else if (key == "wall_seconds") ls >> r.wall;
+    else if (key == "front") {
+      double t, T, Z;
+      ls >> t >> T >> Z;
+      r.front.emplace_back(T, Z);
+    }
+  }
+  r.ok = r.steps > 0 && r.front.size() > 1;
+  return r;
+}
+
+Run run_interfoam(int n, double t_end, const std::string& top, double sigma) {
+  const std::string tag = std::to_string(n) + "_" + top + "_" + std::to_string(sigma);
+  const std::string out = "/tmp/fsdyn_interfoam_" + tag + ".txt";
+  char cmd[1024];
+  std::snprintf(cmd, sizeof cmd, "sh -c '%s/interfoam_dam_break.sh %d %.9g /tmp/fsdyn_interfoam_case_%s %s %g' > %s",
+                FSDYN_BENCH_DIR, n, t_end, tag.c_str(), top.c_str(), sigma, out.c_str());
+  if (std::system(cmd) != 0) {
+    std::printf("interFoam run failed (%s)\n", cmd);
+    return Run{};
+  }
+  return read_interfoam(out);
+}
+
+void print_fronts(const char* what, const History& a, const History& b) {
+  double dz = 0, at = 0;
+  std::printf("front Z (%s):", what);
+  for (double T : kMmT) {
+    const double a1 = front_at(a, T), a2 = front_at(b, T);
+    if (std::abs(a1 - a2) > dz) { dz = std::abs(a1 - a2); at = T; }
+    std::printf(" %.2f:%.3f/%.3f", T, a1, a2);
+  }
+  std::printf("\n  max |dZ| = %.3f at T = %.2f\n", dz, at);
 }
 
 }  // namespace
@@ -68,98 +164,75 @@ int main(int argc, char** argv) {
     setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
     execv("/proc/self/exe", argv);
   }
-  const int n = argc > 1 ? std::atoi(argv[1]) : 160;
+  int n = 160;
+  double sigma = 0.07, cfl = 0.4;
+  std::string interfoam = "run";
+  bool separate = false, have_n = false;
   std::vector<int> threads;
-  for (int i = 2; i < argc; ++i) threads.push_back(std::atoi(argv[i]));
-  if (threads.empty()) threads = {1, 2};
-  const double a = 0.146, ts = std::sqrt(2 * 9.81 / a), t_end = 3.0 / ts;
-  const double mm_T[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.82, 1.97, 2.20, 2.32, 2.50, 2.64, 2.82, 2.96};
-  double wall1 = 0, wall_fsdyn = 0, cpu_fsdyn = 0;
-  std::vector<std::pair<double, double>> hist1;
-  for (int th : threads) {
-    SloshSolver s(dam(n, th));
-    std::vector<std::pair<double, double>> hist{{0, front(s, a)}};
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::clock_t c0 = std::clock();
-    long pit = 0;
-    while (s.time() < t_end - 1e-12) {
-      if (!s.step(t_end - s.time())) {
-        std::printf("run failed: %s\n", s.failure_message().c_str());
-        return 1;
-      }
-      pit += s.last_step().pressure_iterations;
-      hist.emplace_back(s.time() * ts, front(s, a));
-    }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
-    if (th == threads.front()) { wall1 = wall; wall_fsdyn = wall; cpu_fsdyn = cpu; hist1 = hist; }
-    const double us = wall * 1e6 / (double(s.steps()) * n * n);
-    std::printf("fsdyn %dx%d threads %d: %ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step (wall), "
-                "%.3f (cpu), %.1f MG-PCG its/step, volume error %.2e, speed-up vs %d thread(s) %.2f\n",
-                n, n, th, long(s.steps()), wall, cpu, us, cpu * 1e6 / (double(s.steps()) * n * n),
-                double(pit) / s.steps(), s.diagnostics().volume_error, threads.front(), wall1 / wall);
-    if (th == threads.front()) {
-      std::printf("front Z at Martin & Moyce T:");
-      for (double T : mm_T) {
-        double z = hist.back().second;
-        for (std::size_t i = 1; i < hist.size(); ++i)
-          if (hist[i].first >= T) {
-            z = hist[i - 1].second + (hist[i].second - hist[i - 1].second) * (T - hist[i - 1].first) /
-                                         (hist[i].first - hist[i - 1].first);
-            break;
-          }
-        std::printf(" %.2f:%.3f", T, z);
-      }
-      std::printf("\n");
-      if (n == 160) {
-        const double anchor = 53.0 * 0.2588 / 0.35;  // recorded interFoam wall, prorated to T = 3
-        std::printf("anchor interFoam v1912 160x160 (recorded, openfoam-baseline.md 3.5, prorated to T = 3): "
-                    "%.1f s wall, 4.9 us/cell/step; ratio interFoam/fsdyn = %.2f\n", anchor, anchor / wall);
-      }
-    }
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--sigma=", 0) == 0) sigma = std::atof(a.c_str() + 8);
+    else if (a.rfind("--cfl=", 0) == 0) cfl = std::atof(a.c_str() + 6);
+    else if (a.rfind("--interfoam=", 0) == 0) interfoam = a.substr(12);
+    else if (a == "--separate") separate = true;
+    else if (!have_n) { n = std::atoi(a.c_str()); have_n = true; }
+    else threads.push_back(std::atoi(a.c_str()));
   }
-  // Side by side: interFoam on the same grid and end time.
-  if (std::system("command -v interFoam > /dev/null 2>&1") == 0) {
-    const std::string out = "/tmp/fsdyn_interfoam_" + std::to_string(n) + ".txt";
-    const std::string cmd = std::string("sh -c '") + FSDYN_BENCH_DIR + "/interfoam_dam_break.sh " + std::to_string(n) +
-                            " " + std::to_string(t_end) + " /tmp/fsdyn_interfoam_case_" + std::to_string(n) + "' > " + out;
-    if (std::system(cmd.c_str()) != 0) {
-      std::printf("interFoam run failed (%s)\n", cmd.c_str());
-      return 0;
+  if (threads.empty()) threads = {1, 2};
+  const double ts = std::sqrt(2 * 9.81 / kA), t_end = 3.0 / ts;
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) > 0) std::printf("load average %.2f %.2f %.2f on %ld cores\n", load[0], load[1], load[2], sysconf(_SC_NPROCESSORS_ONLN));
+
+  Run first;
+  for (int th : threads) {
+    Run r = run_fsdyn(n, th, sigma, cfl, t_end, ts);
+    if (!r.ok) return 1;
+    if (th == threads.front()) first = r;
+    else
+      std::printf("  %d vs %d threads: speed-up %.2f (wall), CPU ratio %.2f\n", th, threads.front(), first.wall / r.wall,
+                  r.cpu / first.cpu);
+  }
+  std::printf("front Z at Martin & Moyce T:");
+  for (double T : kMmT) std::printf(" %.2f:%.3f", T, front_at(first.front, T));
+  std::printf("\n");
+
+  // interFoam on the same grid and end time: run, or the recorded run.
+  const bool on_path = std::system("command -v interFoam > /dev/null 2>&1") == 0;
+  const std::string recorded = std::string(FSDYN_BENCH_DIR) + "/results/interfoam_dam_break_" + std::to_string(n) + ".txt";
+  Run of;
+  if (interfoam == "run" && on_path) {
+    of = run_interfoam(n, t_end, "open", 0.07);
+    std::printf("interFoam v1912 %dx%d (run now, tutorial settings: open top, sigma 0.07): ", n, n);
+  } else if (interfoam != "skip") {
+    of = read_interfoam(recorded);
+    std::printf("interFoam v1912 %dx%d (recorded in bench/slosh/results/%s%s): ", n, n, recorded.substr(recorded.rfind('/') + 1).c_str(),
+                on_path ? "" : "; interFoam not on the PATH");
+  }
+  if (of.ok) {
+    std::printf("%ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step (cpu)\n", of.steps, of.wall, of.cpu,
+                of.cpu * 1e6 / (double(of.steps) * n * n));
+    print_fronts("fsdyn / interFoam", first.front, of.front);
+    std::printf("  target |dZ| <= 0.05; interFoam's front is cell-quantised, dx/a = %.3f\n", 4.0 / n);
+    std::printf("ratio interFoam/fsdyn (%d thread): wall %.2f, cpu %.2f (target >= 3)\n", threads.front(),
+                of.wall / first.wall, of.cpu / first.cpu);
+  } else if (interfoam != "skip") {
+    std::printf("no interFoam figures (%s)\n", on_path ? "run failed" : "no recorded file for this grid");
+  }
+
+  if (separate) {
+    // Causes of the front difference, one change at a time.
+    std::printf("-- separating the causes (fsdyn 1 thread) --\n");
+    const Run no_sigma = run_fsdyn(n, threads.front(), 0, cfl, t_end, ts);
+    const Run half_dt = run_fsdyn(n, threads.front(), sigma, 0.5 * cfl, t_end, ts);
+    print_fronts("fsdyn sigma 0 / sigma", no_sigma.front, first.front);
+    print_fronts("fsdyn cfl/2 / cfl", half_dt.front, first.front);
+    if (of.ok) print_fronts("fsdyn cfl/2 / interFoam", half_dt.front, of.front);
+    if (on_path && interfoam == "run") {
+      const Run wall = run_interfoam(n, t_end, "wall", 0.07), open0 = run_interfoam(n, t_end, "open", 0);
+      if (wall.ok && of.ok) print_fronts("interFoam closed lid / open", wall.front, of.front);
+      if (wall.ok) print_fronts("fsdyn / interFoam closed lid", first.front, wall.front);
+      if (open0.ok && of.ok) print_fronts("interFoam sigma 0 / sigma 0.07", open0.front, of.front);
     }
-    std::ifstream in(out);
-    std::string line;
-    double of_wall = 0, of_cpu = 0;
-    long of_steps = 0;
-    std::vector<std::pair<double, double>> of_hist{{0, 1.0}};
-    while (std::getline(in, line)) {
-      std::istringstream ls(line);
-      std::string key;
-      ls >> key;
-      if (key == "step_count") ls >> of_steps;
-      else if (key == "cpu_seconds") ls >> of_cpu;
-      else if (key == "wall_seconds") ls >> of_wall;
-      else if (key == "front") {
-        double t, T, Z;
-        ls >> t >> T >> Z;
-        of_hist.emplace_back(T, Z);
-      }
-    }
-    std::printf("interFoam v1912 %dx%d: %ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step (cpu)\n", n, n, of_steps,
-                of_wall, of_cpu, of_cpu * 1e6 / (double(of_steps) * n * n));
-    double dz = 0;
-    std::printf("front Z (fsdyn / interFoam):");
-    for (double T : mm_T) {
-      const double a1 = front_at(hist1, T), a2 = front_at(of_hist, T);
-      dz = std::max(dz, std::abs(a1 - a2));
-      std::printf(" %.2f:%.3f/%.3f", T, a1, a2);
-    }
-    std::printf("\nmax |Z_fsdyn - Z_interFoam| = %.3f (target <= 0.05; interFoam's front is cell-quantised, dx/a = %.3f)\n",
-                dz, 4.0 / n);
-    std::printf("ratio interFoam/fsdyn (1 thread): wall %.2f, cpu %.2f (target >= 3)\n", of_wall / wall_fsdyn,
-                of_cpu / cpu_fsdyn);
-  } else {
-    std::printf("interFoam not on the PATH: apt-get install openfoam openfoam-examples for the side-by-side run\n");
   }
   return 0;
 }
