@@ -1,5 +1,6 @@
 // A Connection is the client's channel to one fsdynd: the gRPC channel, the Runs and Analysis stubs, and the
-// per-call settings every call shares (bearer token, default deadline).
+// per-call settings every call shares (bearer token, default deadline). The channel is TLS when a CA file
+// or a client certificate is given (docs/operations.md "TLS"), plaintext otherwise.
 //
 // Invariants: the stubs share one channel, created in the constructor; the address is "host:port".
 // Thread safety: stubs and channel are thread-safe (gRPC); context() may be called from any thread.
@@ -22,14 +23,22 @@ struct ConnectionOptions {
   std::string address = kDefaultAddress;
   std::string token;                              // sent as "authorization: Bearer <token>" when non-empty
   std::chrono::milliseconds call_timeout{10000};  // deadline of unary calls
+  std::string ca_file;                            // PEM CA certificates the server's certificate must chain to
+  std::string cert_file, key_file;                // PEM client certificate and key (mTLS)
+  bool tls() const { return !ca_file.empty() || !cert_file.empty(); }
 };
 
-// Resolves address and token from flags, falling back to FSDYN_ADDR / FSDYN_TOKEN, then to the default.
+// Resolves address and token from flags, falling back to FSDYN_ADDR / FSDYN_TOKEN, then to the default; the
+// TLS files from FSDYN_CA_FILE, FSDYN_CERT and FSDYN_KEY (the CLI's --ca-file, --cert and --key set them).
 // A flag value that is empty counts as unset.
 ConnectionOptions resolve_options(const std::string& addr_flag, const std::string& token_flag);
 
+// Reads a whole file (PEM); throws std::runtime_error naming it when it cannot.
+std::string read_pem_file(const std::string& path);
+
 class Connection {
  public:
+  // Throws std::runtime_error when a TLS file cannot be read, or a certificate is given without its key.
   explicit Connection(ConnectionOptions options);
 
   fsdyn::v1::Runs::Stub& runs() { return *runs_; }

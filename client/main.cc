@@ -1,6 +1,7 @@
 // fsdyn: the command-line client of fsdynd (docs/cli.md).
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "client/commands.h"
@@ -12,6 +13,17 @@ int main(int argc, char** argv) {
   Globals g;
   app.add_option("--addr", g.addr, "server address host:port (env FSDYN_ADDR, default 127.0.0.1:7450)");
   app.add_option("--token", g.token, "bearer token (env FSDYN_TOKEN)");
+  // TLS files travel to the connection through the environment variables they default to
+  // (client/connection.h resolve_options), so every command gets them.
+  std::string ca_file, cert_file, key_file;
+  app.add_option("--ca-file", ca_file, "PEM CA certificates to verify the server's TLS certificate (env FSDYN_CA_FILE)");
+  app.add_option("--cert", cert_file, "PEM client certificate for mTLS (env FSDYN_CERT)");
+  app.add_option("--key", key_file, "PEM private key of --cert (env FSDYN_KEY)");
+  app.parse_complete_callback([&] {
+    if (!ca_file.empty()) setenv("FSDYN_CA_FILE", ca_file.c_str(), 1);
+    if (!cert_file.empty()) setenv("FSDYN_CERT", cert_file.c_str(), 1);
+    if (!key_file.empty()) setenv("FSDYN_KEY", key_file.c_str(), 1);
+  });
   int exit_code = kExitOk;
   add_submit_command(app, g, exit_code);
   add_runs_commands(app, g, exit_code);
@@ -19,6 +31,9 @@ int main(int argc, char** argv) {
   add_history_command(app, g, exit_code);
   add_examples_command(app, g, exit_code);
   add_rig_command(app, g, exit_code);
+  add_plot_command(app, g, exit_code);
+  add_compare_command(app, g, exit_code);
+  add_export_command(app, g, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

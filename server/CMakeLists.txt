@@ -14,8 +14,9 @@ add_custom_command(
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json ${CMAKE_CURRENT_SOURCE_DIR}/embed_file.cmake)
 
 add_library(fsdyn_server_core STATIC
-  api_error.cc decimate.cc executor.cc grpc_service.cc http_gateway.cc log.cc page_token.cc run_context.cc
-  run_convert.cc run_filter.cc run_service.cc server_app.cc spec_checks.cc ${openapi_cc})
+  api_error.cc caller.cc decimate.cc executor.cc grpc_service.cc http_gateway.cc log.cc owner_scoped_store.cc
+  page_token.cc run_context.cc run_convert.cc run_filter.cc run_service.cc server_app.cc spec_checks.cc
+  token_file.cc ${openapi_cc})
 target_include_directories(fsdyn_server_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsdyn_server_core PUBLIC fsdyn_jobs fsdyn_storage fsdyn_examples fsdyn_proto
   PkgConfig::HTTPLIB gRPC::grpc++ gRPC::grpc++_reflection nlohmann_json::nlohmann_json Threads::Threads)

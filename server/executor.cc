@@ -48,7 +48,7 @@ bool LocalExecutor::cancel(const std::string& run_id) {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = running_.find(run_id);
   if (it == running_.end()) return false;
-  it->second->raise(StopReason::kCancel);
+  it->second.signal->raise(StopReason::kCancel);
   return true;
 }
 
@@ -62,7 +62,7 @@ void LocalExecutor::shutdown() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stopping_ && threads_.empty()) return;
     stopping_ = true;
-    for (auto& [id, signal] : running_) signal->raise(StopReason::kShutdown);
+    for (auto& [id, r] : running_) r.signal->raise(StopReason::kShutdown);
   }
   wake_.notify_all();
   for (auto& t : threads_)
@@ -85,20 +85,41 @@ void LocalExecutor::worker_loop(int index) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (stopping_) return;
       }
-      std::optional<storage::RunRecord> run = store_.claim_next_run();
+      std::shared_ptr<StopSignal> signal;
+      std::optional<storage::RunRecord> run = claim(&signal);
       if (!run) break;
-      log_event(LogLevel::kInfo, "run_started", {{"run", run->id}, {"kind", run->kind}, {"worker", index}, {"attempt", run->attempt}});
+      log_event(LogLevel::kInfo, "run_started", {{"run", run->id}, {"kind", run->kind}, {"owner", run->owner}, {"worker", index}, {"attempt", run->attempt}});
       execute(*run);
+      // A run of an owner that was at its limit may be claimable now.
+      if (options_.max_running_per_user > 0) wake();
     }
   }
 }
 
+std::optional<storage::RunRecord> LocalExecutor::claim(std::shared_ptr<StopSignal>* signal) {
+  std::lock_guard<std::mutex> claim_lock(claim_mutex_);
+  std::vector<std::string> skip;
+  if (options_.max_running_per_user > 0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::map<std::string, int64_t> per_owner;
+    for (const auto& [id, r] : running_) ++per_owner[r.owner];
+    for (const auto& [owner, n] : per_owner)
+      if (n >= options_.max_running_per_user) skip.push_back(owner);
+  }
+  std::optional<storage::RunRecord> run = store_.claim_next_run(skip);
+  if (!run) return run;
+  *signal = std::make_shared<StopSignal>();
+  std::lock_guard<std::mutex> lock(mutex_);
+  running_[run->id] = Running{*signal, run->owner};
+  if (stopping_) (*signal)->raise(StopReason::kShutdown);
+  return run;
+}
+
 void LocalExecutor::execute(const storage::RunRecord& run) {
-  auto signal = std::make_shared<StopSignal>();
+  std::shared_ptr<StopSignal> signal;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    running_[run.id] = signal;
-    if (stopping_) signal->raise(StopReason::kShutdown);
+    signal = running_.at(run.id).signal;
   }
   // A cancel that arrived between claim and registration.
   if (auto now = store_.get_run(run.id); now && now->state == storage::RunState::kCancelling) signal->raise(StopReason::kCancel);
@@ -137,6 +158,15 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
     } catch (const std::exception& ex) {
       outcome = SolverOutcome::failed("STORAGE_ERROR", ex.what(), outcome.step, outcome.time);
     }
+    // Samples that could not be stored fail the run whatever the solver said: its history is incomplete.
+    if (const storage::Status ws = ctx.storage_status(); !ws.ok()) {
+      const bool full = ws.code == storage::Status::Code::kResourceExhausted;
+      outcome = SolverOutcome::failed(full ? "DISK_FULL" : "STORAGE_ERROR",
+                                      std::string(full ? "the database is full (its disk, or --db-max-bytes); samples from t = "
+                                                       : "storing samples failed; samples from t = ") +
+                                          std::to_string(outcome.time) + " on may be missing: " + ws.message,
+                                      outcome.step, outcome.time);
+    }
     switch (outcome.status) {
       case SolverStatus::kCompleted: {
         state = storage::RunState::kSucceeded;
@@ -165,6 +195,7 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
           case StopReason::kShutdown:
             requeue = true;
             break;
+          case StopReason::kStorage:  // replaced by the DISK_FULL / STORAGE_ERROR outcome above
           case StopReason::kNone:
             state = storage::RunState::kFailed;
             error = make_error(grpc::StatusCode::INTERNAL, "STOPPED", "solver stopped without a stop request", outcome.step,
@@ -179,8 +210,9 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
         break;
       case SolverStatus::kFailed:
         state = storage::RunState::kFailed;
-        error = make_error(grpc::StatusCode::ABORTED, outcome.reason.empty() ? "SOLVER_FAILED" : outcome.reason,
-                           outcome.message, outcome.step, outcome.time);
+        error = make_error(outcome.reason == "DISK_FULL" ? grpc::StatusCode::RESOURCE_EXHAUSTED : grpc::StatusCode::ABORTED,
+                           outcome.reason.empty() ? "SOLVER_FAILED" : outcome.reason, outcome.message, outcome.step,
+                           outcome.time);
         break;
     }
   }
@@ -204,6 +236,16 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
   fsdyn::v1::Run holder;
   *holder.mutable_summary() = ctx.summary();
   auto st = store_.finish_run(run.id, state, error, holder.SerializeAsString());
+  if (!st.ok() && st.code != storage::Status::Code::kNotFound) {
+    // A full database may still take the state change without the summary (an in-place row update): a run
+    // must never stay RUNNING because its outcome did not fit.
+    storage::RunError fallback = error;
+    if (state == storage::RunState::kSucceeded) {
+      state = storage::RunState::kFailed;
+      fallback = make_error(grpc::StatusCode::RESOURCE_EXHAUSTED, "DISK_FULL", "the run's outcome could not be stored: " + st.message, 0, 0);
+    }
+    st = store_.finish_run(run.id, state, fallback, std::string());
+  }
   log_event(state == storage::RunState::kSucceeded ? LogLevel::kInfo : LogLevel::kWarn, "run_finished",
             {{"run", run.id},
              {"state", storage::to_string(state)},

@@ -27,6 +27,9 @@ struct ExecutorOptions {
   std::chrono::milliseconds default_wall_time{std::chrono::hours(1)};
   std::chrono::milliseconds max_wall_time{std::chrono::hours(24)};
   std::string artifact_root;  // per-run folders <root>/<run id>; empty = no artifacts
+  // Runs of one owner running at once (0 = no limit): a worker passes over the queued runs of an owner at
+  // the limit, which wait their turn (docs/operations.md "Limits").
+  int64_t max_running_per_user = 0;
 };
 
 class LocalExecutor {
@@ -47,6 +50,8 @@ class LocalExecutor {
  private:
   void worker_loop(int index);
   void execute(const storage::RunRecord& run);
+  // Claims the next run that respects max_running_per_user and registers it as running, under claim_mutex_.
+  std::optional<storage::RunRecord> claim(std::shared_ptr<StopSignal>* signal);
 
   storage::Store& store_;
   ExecutorOptions options_;
@@ -55,7 +60,12 @@ class LocalExecutor {
   std::condition_variable wake_;
   bool stopping_ = false;
   int pending_wakes_ = 0;
-  std::map<std::string, std::shared_ptr<StopSignal>> running_;
+  struct Running {
+    std::shared_ptr<StopSignal> signal;
+    std::string owner;
+  };
+  std::map<std::string, Running> running_;
+  std::mutex claim_mutex_;  // one claim at a time, so that two workers cannot both pass a per-user limit
 };
 
 }  // namespace fsdyn::server

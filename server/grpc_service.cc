@@ -2,19 +2,28 @@
 
 namespace fsdyn::server {
 
-bool authorized(const grpc::ServerContext& context, const std::string& token) {
-  if (token.empty()) return true;
+std::string peer_host(const std::string& peer) {
+  std::string host = peer;
+  if (auto colon = host.find(':'); colon != std::string::npos && host.rfind("ip", 0) == 0) host = host.substr(colon + 1);
+  if (auto port = host.rfind(':'); port != std::string::npos && (host.front() != '[' || host[port - 1] == ']')) host.resize(port);
+  return host;
+}
+
+std::optional<Caller> authenticate_call(const grpc::ServerContext& context, const TokenTable* tokens) {
+  if (tokens == nullptr || tokens->empty()) return Caller{kLocalUser, true, peer_host(context.peer())};
   const auto& md = context.client_metadata();
   auto it = md.find("authorization");
-  if (it == md.end()) return false;
-  return std::string(it->second.data(), it->second.size()) == "Bearer " + token;
+  if (it == md.end()) return std::nullopt;
+  return tokens->authenticate(std::string_view(it->second.data(), it->second.size()));
 }
 
 namespace {
-// Runs `call` when authorized and copies its value into *out.
+// Runs `call` as the call's authenticated caller and copies its value into *out.
 template <typename T, typename Call>
-grpc::Status answer(const grpc::ServerContext* ctx, const std::string& token, T* out, Call&& call) {
-  if (!authorized(*ctx, token)) return to_grpc_status(ApiError::unauthenticated());
+grpc::Status answer(const grpc::ServerContext* ctx, const std::shared_ptr<const TokenTable>& tokens, T* out, Call&& call) {
+  auto caller = authenticate_call(*ctx, tokens.get());
+  if (!caller) return to_grpc_status(ApiError::unauthenticated());
+  CallerScope scope(std::move(*caller));
   auto result = call();
   if (!result.ok()) return to_grpc_status(result.error());
   *out = std::move(result.value());
@@ -46,7 +55,9 @@ grpc::Status GrpcRunsService::WaitRun(grpc::ServerContext* c, const fsdyn::v1::W
 }
 grpc::Status GrpcRunsService::StreamRunResults(grpc::ServerContext* c, const fsdyn::v1::StreamRunResultsRequest* r,
                                                grpc::ServerWriter<fsdyn::v1::ResultChunk>* writer) {
-  if (!authorized(*c, token_)) return to_grpc_status(ApiError::unauthenticated());
+  auto caller = authenticate_call(*c, token_.get());
+  if (!caller) return to_grpc_status(ApiError::unauthenticated());
+  CallerScope scope(std::move(*caller));
   auto err = service_.stream_results(
       *r, [&](const fsdyn::v1::ResultChunk& chunk) { return writer->Write(chunk); }, [&] { return c->IsCancelled(); });
   if (err) return to_grpc_status(*err);

@@ -1,17 +1,22 @@
-// The gRPC transport of the Runs and Analysis services: each method checks the bearer token, calls
-// RunService and maps an ApiError to a grpc::Status with google.rpc details. Nothing else lives here.
+// The gRPC transport of the Runs and Analysis services: each method authenticates the call's bearer token
+// (TokenTable), serves it as that caller (CallerScope), calls RunService and maps an ApiError to a
+// grpc::Status with google.rpc details. Nothing else lives here.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "fsdyn/v1/runs.grpc.pb.h"
 #include "server/run_service.h"
+#include "server/token_file.h"
 
 namespace fsdyn::server {
 
 class GrpcRunsService final : public fsdyn::v1::Runs::Service {
  public:
-  GrpcRunsService(RunService& service, std::string token) : service_(service), token_(std::move(token)) {}
+  // tokens: null or empty = no authentication (every call is the local admin).
+  GrpcRunsService(RunService& service, std::shared_ptr<const TokenTable> tokens) : service_(service), token_(std::move(tokens)) {}
 
   grpc::Status CreateRun(grpc::ServerContext*, const fsdyn::v1::CreateRunRequest*, fsdyn::v1::Run*) override;
   grpc::Status GetRun(grpc::ServerContext*, const fsdyn::v1::GetRunRequest*, fsdyn::v1::Run*) override;
@@ -26,21 +31,26 @@ class GrpcRunsService final : public fsdyn::v1::Runs::Service {
 
  private:
   RunService& service_;
-  std::string token_;
+  std::shared_ptr<const TokenTable> token_;  // the tokens every handler checks (answer(c, token_, ...))
 };
 
 class GrpcAnalysisService final : public fsdyn::v1::Analysis::Service {
  public:
-  GrpcAnalysisService(RunService& service, std::string token) : service_(service), token_(std::move(token)) {}
+  GrpcAnalysisService(RunService& service, std::shared_ptr<const TokenTable> tokens) : service_(service), token_(std::move(tokens)) {}
   grpc::Status AnalyzeRigStability(grpc::ServerContext*, const fsdyn::v1::AnalyzeRigStabilityRequest*,
                                    fsdyn::v1::RigStabilityReport*) override;
 
  private:
   RunService& service_;
-  std::string token_;
+  std::shared_ptr<const TokenTable> token_;  // the tokens every handler checks (answer(c, token_, ...))
 };
 
-// True when no token is configured or the call carries "authorization: Bearer <token>".
-bool authorized(const grpc::ServerContext& context, const std::string& token);
+// The caller of a call: with no tokens, the local admin; else the user of the call's
+// "authorization: Bearer <token>", or nullopt when it carries none or an unknown one. The client key is the
+// user, or with no tokens the peer's address without its port.
+std::optional<Caller> authenticate_call(const grpc::ServerContext& context, const TokenTable* tokens);
+
+// "ipv4:127.0.0.1:5555" -> "127.0.0.1", "ipv6:[::1]:5555" -> "[::1]".
+std::string peer_host(const std::string& peer);
 
 }  // namespace fsdyn::server

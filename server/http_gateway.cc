@@ -108,9 +108,31 @@ std::string history_csv(const fsdyn::v1::TimeHistory& h) {
 
 }  // namespace
 
+namespace {
+std::unique_ptr<httplib::Server> make_server(const HttpOptions& o) {
+  if (o.tls_cert.empty() && o.tls_key.empty()) return std::make_unique<httplib::Server>();
+  // Debian's cpp-httplib is built with CPPHTTPLIB_OPENSSL_SUPPORT (its pkg-config Cflags define it).
+  return std::make_unique<httplib::SSLServer>(o.tls_cert.c_str(), o.tls_key.c_str(),
+                                              o.tls_client_ca.empty() ? nullptr : o.tls_client_ca.c_str());
+}
+}  // namespace
+
 HttpGateway::HttpGateway(RunService& service, const LocalExecutor& executor, HttpOptions options)
-    : service_(service), executor_(executor), options_(std::move(options)), server_(std::make_unique<httplib::Server>()) {
+    : service_(service), executor_(executor), options_(std::move(options)), server_(make_server(options_)) {
   install_routes();
+}
+
+bool HttpGateway::valid(std::string* error) const {
+  if (options_.tls_cert.empty() != options_.tls_key.empty()) {
+    *error = "HTTPS needs both --tls-cert and --tls-key";
+    return false;
+  }
+  if (!server_->is_valid()) {
+    *error = "cannot load the TLS certificate " + options_.tls_cert + ", key " + options_.tls_key +
+             (options_.tls_client_ca.empty() ? "" : " or client CA " + options_.tls_client_ca) + " for HTTPS";
+    return false;
+  }
+  return true;
 }
 
 HttpGateway::~HttpGateway() { stop(); }
@@ -136,18 +158,42 @@ void HttpGateway::install_routes() {
   s.set_payload_max_length(options_.max_body_bytes);
   s.set_keep_alive_max_count(1000);
 
-  const std::string token = options_.token;
-  s.set_pre_routing_handler([token](const httplib::Request& req, httplib::Response& res) {
-    if (token.empty() || req.path == "/healthz" || req.path == "/v1/openapi.json") return httplib::Server::HandlerResponse::Unhandled;
-    if (req.get_header_value("Authorization") == "Bearer " + token) return httplib::Server::HandlerResponse::Unhandled;
-    send_error(res, ApiError::unauthenticated());
-    return httplib::Server::HandlerResponse::Handled;
+  // Authentication: every request sets this thread's caller before any route runs (or clears it), so that
+  // no caller of an earlier request on the same thread survives into this one.
+  const std::shared_ptr<const TokenTable> tokens = options_.tokens;
+  const size_t max_body = options_.max_body_bytes;
+  s.set_pre_routing_handler([this, tokens](const httplib::Request& req, httplib::Response& res) {
+    set_thread_caller(std::nullopt);
+    if (req.path == "/healthz" || req.path == "/v1/openapi.json") return httplib::Server::HandlerResponse::Unhandled;
+    if (!tokens || tokens->empty()) {
+      set_thread_caller(Caller{kLocalUser, true, req.remote_addr});
+      return httplib::Server::HandlerResponse::Unhandled;
+    }
+    auto caller = tokens->authenticate(req.get_header_value("Authorization"));
+    if (!caller) {
+      ++service_.mutable_counters().calls_unauthenticated;
+      res.set_header("WWW-Authenticate", "Bearer");
+      send_error(res, ApiError::unauthenticated());
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (req.path == "/metrics" && !caller->admin) {
+      ApiError e;
+      e.code = grpc::StatusCode::PERMISSION_DENIED;
+      e.message = "/metrics needs an admin token";
+      e.reason = "ADMIN_ONLY";
+      send_error(res, e);
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    set_thread_caller(std::move(*caller));
+    return httplib::Server::HandlerResponse::Unhandled;
   });
-  s.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
+  s.set_error_handler([max_body](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;
     ApiError e;
     if (res.status == 413) {
-      e = ApiError::resource_exhausted("max_body_bytes", "request body is larger than the server accepts", 413);
+      e = ApiError::resource_exhausted("max_request_bytes", "request body is larger than the limit of max_request_bytes = " +
+                                                                std::to_string(max_body) + " bytes",
+                                       413);
     } else if (res.status == 404) {
       e.code = grpc::StatusCode::NOT_FOUND;
       e.message = "no route for " + req.method + " " + req.path + " (see /v1/openapi.json)";
@@ -228,10 +274,13 @@ void HttpGateway::install_routes() {
     probe.set_id(r.id());
     auto run = service_.get_run(probe);
     if (!run.ok()) return send_error(res, run.error());
+    // The stream's slot is taken now, while a refusal can still be a 429 status line.
+    auto lease = service_.acquire_stream_lease();
+    if (!lease.ok()) return send_error(res, lease.error());
     const bool sse = format == "sse";
     res.set_header("Cache-Control", "no-cache");
     res.set_chunked_content_provider(sse ? "text/event-stream" : "application/x-ndjson",
-                                     [this, r, sse](size_t, httplib::DataSink& sink) {
+                                     [this, r, sse, lease = lease.value()](size_t, httplib::DataSink& sink) {
                                        bool open = true;
                                        auto emit = [&](const fsdyn::v1::ResultChunk& chunk) {
                                          std::string line;
@@ -245,7 +294,7 @@ void HttpGateway::install_routes() {
                                          open = sink.write(line.data(), line.size());
                                          return open;
                                        };
-                                       auto err = service_.stream_results(r, emit, [&] { return !open || !sink.is_writable(); });
+                                       auto err = service_.stream_results(r, emit, [&] { return !open || !sink.is_writable(); }, lease);
                                        if (err) {
                                          const std::string body = to_http_json(*err);
                                          const std::string line = sse ? "event: error\ndata: " + body + "\n\n" : body + "\n";
@@ -314,6 +363,12 @@ void HttpGateway::install_routes() {
     m += "fsdyn_runs_running " + std::to_string(executor_.running_count()) + "\n";
     m += "# HELP fsdyn_workers Worker threads.\n# TYPE fsdyn_workers gauge\n";
     m += "fsdyn_workers " + std::to_string(executor_.worker_count()) + "\n";
+    m += "# HELP fsdyn_streams_open Result streams open now.\n# TYPE fsdyn_streams_open gauge\n";
+    m += "fsdyn_streams_open " + std::to_string(service_.open_streams()) + "\n";
+    m += "# HELP fsdyn_limit_refusals_total Calls refused by a per-user or per-client limit.\n# TYPE fsdyn_limit_refusals_total counter\n";
+    m += "fsdyn_limit_refusals_total " + std::to_string(c.limit_refusals.load()) + "\n";
+    m += "# HELP fsdyn_http_unauthenticated_total HTTP requests refused for a missing or unknown token.\n# TYPE fsdyn_http_unauthenticated_total counter\n";
+    m += "fsdyn_http_unauthenticated_total " + std::to_string(c.calls_unauthenticated.load()) + "\n";
     res.set_content(m, "text/plain; version=0.0.4");
   });
 }

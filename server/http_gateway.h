@@ -3,6 +3,11 @@
 // proto names), errors as {"error": {code, status, message, details}} with the matching HTTP status, result
 // streams as server-sent events (id = sequence number; Last-Event-ID resumes) or NDJSON, the OpenAPI
 // document at /v1/openapi.json, /healthz and Prometheus /metrics. Routes: docs/api.md.
+//
+// Every request but /healthz and /v1/openapi.json is authenticated first (pre-routing: 401 without a known
+// bearer token when tokens are configured) and served as its caller (server/caller.h); /metrics needs an
+// admin token when tokens are configured. With tls_cert and tls_key it serves HTTPS only; with tls_client_ca
+// it also requires a client certificate signed by that CA (mTLS). docs/operations.md.
 #pragma once
 
 #include <memory>
@@ -10,6 +15,7 @@
 #include <thread>
 
 #include "server/run_service.h"
+#include "server/token_file.h"
 
 namespace httplib {
 class Server;
@@ -20,8 +26,10 @@ namespace fsdyn::server {
 struct HttpOptions {
   std::string host = "127.0.0.1";
   int port = 0;                         // 0 = any free port
-  std::string token;                    // empty = no auth
+  std::shared_ptr<const TokenTable> tokens;  // null or empty = no auth
   size_t max_body_bytes = 8 << 20;      // larger request bodies get 413
+  std::string tls_cert, tls_key;        // PEM files; both set = HTTPS
+  std::string tls_client_ca;            // PEM file; set = client certificates required (mTLS)
   int threads = 64;                     // concurrent requests (long-lived streams hold one each)
 };
 
@@ -29,6 +37,9 @@ class HttpGateway {
  public:
   HttpGateway(RunService& service, const LocalExecutor& executor, HttpOptions options);
   ~HttpGateway();
+
+  // False (with *error) when the TLS files cannot be loaded; check before bind().
+  bool valid(std::string* error) const;
 
   // Binds the port; returns the port taken, or -1 on failure.
   int bind();

@@ -56,6 +56,10 @@ void RunContext::add_summary(const std::string& key, double number, const std::s
 
 bool RunContext::stop_requested() const {
   if (stop_->reason() != StopReason::kNone) return true;
+  if (writer_ && !writer_->status().ok()) {
+    stop_->raise(StopReason::kStorage);
+    return true;
+  }
   if (std::chrono::steady_clock::now() > deadline_) {
     stop_->raise(StopReason::kWallTime);
     return true;

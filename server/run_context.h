@@ -17,8 +17,9 @@
 
 namespace fsdyn::server {
 
-// Why a run was asked to stop. The first reason raised wins.
-enum class StopReason { kNone = 0, kCancel = 1, kWallTime = 2, kShutdown = 3 };
+// Why a run was asked to stop. The first reason raised wins. kStorage: its samples can no longer be stored
+// (the database is full or failing): the run stops and ends FAILED (docs/operations.md "Full disk").
+enum class StopReason { kNone = 0, kCancel = 1, kWallTime = 2, kShutdown = 3, kStorage = 4 };
 
 class StopSignal {
  public:
@@ -52,6 +53,8 @@ class RunContext final : public SolverContext {
   void add_summary(const std::string& key, double number, const std::string& unit);
   int64_t samples_written() const { return writer_ ? writer_->samples_written() : 0; }
   bool channels_declared() const { return writer_ != nullptr; }
+  // Ok, or the first failed write of this run's samples.
+  storage::Status storage_status() const { return writer_ ? writer_->status() : storage::Status::Ok(); }
 
  private:
   storage::Store& store_;

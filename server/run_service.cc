@@ -8,6 +8,7 @@
 
 #include "examples/embedded_examples.h"
 #include "jobs/kinds.h"
+#include "server/caller.h"
 #include "server/decimate.h"
 #include "server/page_token.h"
 #include "server/run_convert.h"
@@ -78,8 +79,47 @@ ApiResult<fsdyn::v1::Run> load_run(storage::Store& store, const std::string& nam
 
 std::string run_id_of(const std::string& name) { return name.rfind("runs/", 0) == 0 ? name.substr(5) : name; }
 
-RunService::RunService(storage::Store& store, LocalExecutor& executor, ServerLimits limits)
-    : store_(store), executor_(executor), limits_(limits) {}
+RunService::RunService(storage::Store& store, LocalExecutor& executor, ServerLimits limits, bool require_caller)
+    : scoped_(store, require_caller), store_(scoped_), executor_(executor), limits_(limits), require_caller_(require_caller) {}
+
+// A held slot of one client's streams; gives it back on destruction.
+class RunService::ClientStreamLease final : public StreamLease {
+ public:
+  ClientStreamLease(RunService& service, std::string client) : service_(service), client_(std::move(client)) {}
+  ~ClientStreamLease() override {
+    std::lock_guard lock(service_.streams_mu_);
+    if (auto it = service_.streams_.find(client_); it != service_.streams_.end() && --it->second <= 0) service_.streams_.erase(it);
+  }
+
+ private:
+  RunService& service_;
+  const std::string client_;
+};
+
+ApiResult<std::shared_ptr<StreamLease>> RunService::acquire_stream_lease() {
+  const Caller* caller = current_caller();
+  const std::string client = caller ? caller->client : std::string(kLocalUser);
+  std::lock_guard lock(streams_mu_);
+  int64_t& open = streams_[client];
+  if (limits_.max_streams_per_client > 0 && open >= limits_.max_streams_per_client) {
+    if (open == 0) streams_.erase(client);
+    ++counters_.limit_refusals;
+    return ApiError::resource_exhausted("max_streams_per_client",
+                                        "client " + client + " already has " + std::to_string(open) +
+                                            " result streams open, the limit of max_streams_per_client = " +
+                                            std::to_string(limits_.max_streams_per_client) + "; close one first",
+                                        429);
+  }
+  ++open;
+  return std::shared_ptr<StreamLease>(std::make_shared<ClientStreamLease>(*this, client));
+}
+
+int64_t RunService::open_streams() const {
+  std::lock_guard lock(streams_mu_);
+  int64_t n = 0;
+  for (const auto& [client, open] : streams_) n += open;
+  return n;
+}
 
 std::optional<ApiError> RunService::validate_spec(const fsdyn::v1::RunSpec& spec, std::vector<FieldViolation>* violations,
                                                   const fsdyn::v1::CreateRunRequest& request) {
@@ -130,6 +170,9 @@ std::optional<ApiError> RunService::validate_spec(const fsdyn::v1::RunSpec& spec
 
 ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunRequest& request) {
   if (draining_) return ApiError::unavailable("server is shutting down; retry on another instance or later");
+  const Caller* caller = current_caller();
+  if (caller == nullptr && require_caller_) return ApiError::unauthenticated();
+  const std::string owner = caller ? caller->user : std::string(kLocalUser);
   fsdyn::v1::RunSpec spec = request.spec();
   if (!request.example().empty()) {
     if (request.has_spec()) return ApiError::invalid_argument("set spec or example, not both", {{"example", "must be empty when spec is set"}});
@@ -160,7 +203,7 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
   rec.title = spec.title();
   rec.spec = spec.SerializeAsString();
   rec.request_id = request.request_id();
-  rec.owner = "local";
+  rec.owner = owner;
   rec.labels = {request.labels().begin(), request.labels().end()};
   rec.priority = request.priority();
   rec.state = storage::RunState::kQueued;
@@ -170,10 +213,38 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
     rec.id.clear();
     return to_api_run(rec, {});
   }
-  if (store_.queued_count() >= limits_.max_queued)
+  if (store_.queued_count() >= limits_.max_queued) {
+    ++counters_.limit_refusals;
     return ApiError::resource_exhausted("max_queued", "the queue holds " + std::to_string(limits_.max_queued) + " runs, its limit; retry later", 429);
+  }
+  if (limits_.max_queued_per_user > 0) {
+    storage::RunQuery mine;
+    mine.owner = owner;
+    mine.states = {storage::RunState::kQueued};
+    mine.limit = 0;  // the count only
+    const int64_t queued = scoped_.base().list_runs(mine).total;
+    // Checked before the insert: a retry (same request_id) of a run that was queued is refused too while the
+    // user is at the limit (docs/operations.md "Limits").
+    if (queued >= limits_.max_queued_per_user) {
+      ++counters_.limit_refusals;
+      return ApiError::resource_exhausted("max_queued_per_user",
+                                          "user " + owner + " has " + std::to_string(queued) +
+                                              " queued runs, the limit of max_queued_per_user = " +
+                                              std::to_string(limits_.max_queued_per_user) + "; retry when some have started",
+                                          429);
+    }
+  }
   std::optional<storage::RunRecord> existing;
   auto st = store_.insert_run(rec, &existing);
+  if (st.code == storage::Status::Code::kResourceExhausted)
+    return ApiError::resource_exhausted("db_max_bytes", "the database is full (its disk, or --db-max-bytes): " + st.message, 507);
+  if (st.code == storage::Status::Code::kAlreadyExists) {
+    ApiError e;
+    e.code = grpc::StatusCode::ALREADY_EXISTS;
+    e.message = st.message;
+    e.reason = "REQUEST_ID_IN_USE";
+    return e;
+  }
   if (!st.ok()) return ApiError::internal("could not store the run: " + st.message);
   if (existing) return to_api_run(*existing, store_.channels(existing->id));
   ++counters_.runs_created;
@@ -245,10 +316,16 @@ ApiResult<fsdyn::v1::Run> RunService::wait_run(const fsdyn::v1::WaitRunRequest& 
 
 std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunResultsRequest& request,
                                                    const std::function<bool(const fsdyn::v1::ResultChunk&)>& emit,
-                                                   const std::function<bool()>& cancelled) {
+                                                   const std::function<bool()>& cancelled,
+                                                   std::shared_ptr<StreamLease> lease) {
   const std::string id = run_id_of(request.id());
   auto rec = store_.get_run(id);
   if (!rec) return ApiError::not_found(id);
+  if (!lease) {
+    auto taken = acquire_stream_lease();
+    if (!taken.ok()) return taken.error();
+    lease = std::move(taken.value());
+  }
   if (request.after_seq() < 0) return ApiError::invalid_argument("after_seq must be >= 0", {{"after_seq", "must be >= 0"}});
   int64_t seq = request.after_seq();
   std::vector<storage::ChannelRecord> channels;

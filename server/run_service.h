@@ -8,11 +8,15 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 
 #include "fsdyn/v1/runs.pb.h"
 #include "server/api_error.h"
 #include "server/executor.h"
+#include "server/owner_scoped_store.h"
 #include "storage/store.h"
 
 namespace fsdyn::server {
@@ -26,11 +30,24 @@ struct ServerLimits {
   double max_memory_bytes = 8e9;         // estimated solver memory of one run
   int64_t max_history_points = 50000000; // samples in one ReadTimeHistory response
   std::chrono::milliseconds max_wall_time{std::chrono::hours(24)};
+  // Per user and per client (docs/operations.md "Limits"); 0 = no limit.
+  int64_t max_queued_per_user = 0;       // a user's QUEUED runs; over it CreateRun gets 429
+  int64_t max_running_per_user = 0;      // a user's RUNNING runs (the worker pool leaves the rest queued)
+  int64_t max_streams_per_client = 0;    // concurrent StreamRunResults of one client; over it 429
+};
+
+// A slot of one client's concurrent result streams (ServerLimits::max_streams_per_client), released when the
+// last copy of the shared_ptr that holds it goes.
+class StreamLease {
+ public:
+  virtual ~StreamLease() = default;
 };
 
 class RunService {
  public:
-  RunService(storage::Store& store, LocalExecutor& executor, ServerLimits limits);
+  // require_caller: authentication is on, so every call must carry a caller (server/caller.h); runs are
+  // then scoped to their owner (OwnerScopedStore). Without it a call with no caller acts as the local admin.
+  RunService(storage::Store& store, LocalExecutor& executor, ServerLimits limits, bool require_caller = false);
 
   ApiResult<fsdyn::v1::Run> create_run(const fsdyn::v1::CreateRunRequest& request);
   ApiResult<fsdyn::v1::Run> get_run(const fsdyn::v1::GetRunRequest& request);
@@ -44,9 +61,17 @@ class RunService {
   // the run is live, and a last message with the terminal run. emit returns false when the client is gone;
   // the stream also ends when `cancelled()` turns true or the server drains. Returns the error, if any,
   // that ended it before it began (not found, bad channel).
+  // The stream holds a slot of the caller's client (`lease`, or one taken here when null: RESOURCE_EXHAUSTED
+  // max_streams_per_client when none is free).
   std::optional<ApiError> stream_results(const fsdyn::v1::StreamRunResultsRequest& request,
                                          const std::function<bool(const fsdyn::v1::ResultChunk&)>& emit,
-                                         const std::function<bool()>& cancelled);
+                                         const std::function<bool()>& cancelled,
+                                         std::shared_ptr<StreamLease> lease = nullptr);
+  // Takes a stream slot of the current caller's client, for a transport that must refuse before it starts
+  // answering (HTTP sends its status line first).
+  ApiResult<std::shared_ptr<StreamLease>> acquire_stream_lease();
+  // Streams open now, over all clients (for /metrics and the leak tests).
+  int64_t open_streams() const;
   ApiResult<fsdyn::v1::TimeHistory> read_time_history(const fsdyn::v1::ReadTimeHistoryRequest& request);
   ApiResult<fsdyn::v1::ListExamplesResponse> list_examples(const fsdyn::v1::ListExamplesRequest& request);
   ApiResult<fsdyn::v1::RigStabilityReport> analyze_rig_stability(const fsdyn::v1::AnalyzeRigStabilityRequest& request);
@@ -60,18 +85,27 @@ class RunService {
     std::atomic<int64_t> runs_created{0};
     std::atomic<int64_t> runs_rejected{0};
     std::atomic<int64_t> samples_streamed{0};
+    std::atomic<int64_t> calls_unauthenticated{0};
+    std::atomic<int64_t> limit_refusals{0};
   };
   const Counters& counters() const { return counters_; }
+  Counters& mutable_counters() { return counters_; }
 
  private:
   std::optional<ApiError> validate_spec(const fsdyn::v1::RunSpec& spec, std::vector<FieldViolation>* violations,
                                         const fsdyn::v1::CreateRunRequest& request);
 
+  class ClientStreamLease;
+  // Every read and write of runs goes through scoped_ (store_ refers to it): another user's run is absent.
+  OwnerScopedStore scoped_;
   storage::Store& store_;
   LocalExecutor& executor_;
   ServerLimits limits_;
   std::atomic<bool> draining_{false};
   Counters counters_;
+  const bool require_caller_;
+  mutable std::mutex streams_mu_;                   // guards streams_
+  std::map<std::string, int64_t> streams_;          // client -> open streams
 };
 
 // "runs/ID" or "ID" -> "ID".

@@ -1,6 +1,8 @@
 #include "server/server_app.h"
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <thread>
 
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
@@ -9,6 +11,7 @@
 
 #include "server/grpc_service.h"
 #include "server/log.h"
+#include "server/token_file.h"
 #include "storage/paths.h"
 
 namespace fsdyn::server {
@@ -17,7 +20,61 @@ ServerApp::ServerApp(ServerConfig config) : config_(std::move(config)) {}
 
 ServerApp::~ServerApp() { shutdown(); }
 
+namespace {
+std::string read_file(const std::string& path, bool* ok) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  *ok = static_cast<bool>(in) || in.eof();
+  return text.str();
+}
+}  // namespace
+
 bool ServerApp::start(std::string* error) {
+  auto tokens = std::make_shared<TokenTable>();
+  tokens->add_admin_token(config_.token);
+  if (!config_.token_file.empty()) {
+    std::vector<std::string> errors, warnings;
+    tokens->load_file(config_.token_file, &errors, &warnings);
+    for (const auto& w : warnings) log_event(LogLevel::kWarn, "token_file_permissions", {{"warning", w}});
+    if (!errors.empty()) {
+      *error = "";
+      for (const auto& e : errors) *error += (error->empty() ? "" : "\n") + e;
+      return false;
+    }
+  }
+  if (!config_.token.empty() && config_.token.size() < 16)
+    log_event(LogLevel::kWarn, "weak_token", {{"warning", "--token is shorter than 16 characters: easy to guess"}});
+  const bool auth = !tokens->empty();
+  const bool tls = !config_.tls_cert.empty() || !config_.tls_key.empty();
+  if (tls && (config_.tls_cert.empty() || config_.tls_key.empty())) {
+    *error = "TLS needs both --tls-cert and --tls-key";
+    return false;
+  }
+  if (!config_.tls_client_ca.empty() && !tls) {
+    *error = "--tls-client-ca needs --tls-cert and --tls-key (client certificates are checked by TLS)";
+    return false;
+  }
+  if (auth && !tls && config_.host != "127.0.0.1" && config_.host != "localhost" && config_.host != "::1")
+    log_event(LogLevel::kWarn, "tokens_in_clear",
+              {{"warning", "bearer tokens are checked on " + config_.host + " without TLS: they cross the network in clear"}});
+  std::shared_ptr<grpc::ServerCredentials> creds = grpc::InsecureServerCredentials();
+  if (tls) {
+    grpc::SslServerCredentialsOptions so(config_.tls_client_ca.empty()
+                                             ? GRPC_SSL_DONT_REQUEST_CLIENT_CERTIFICATE
+                                             : GRPC_SSL_REQUEST_AND_REQUIRE_CLIENT_CERTIFICATE_AND_VERIFY);
+    bool ok_cert = false, ok_key = false, ok_ca = true;
+    grpc::SslServerCredentialsOptions::PemKeyCertPair pair{read_file(config_.tls_key, &ok_key), read_file(config_.tls_cert, &ok_cert)};
+    if (!config_.tls_client_ca.empty()) so.pem_root_certs = read_file(config_.tls_client_ca, &ok_ca);
+    if (!ok_cert || !ok_key || !ok_ca || pair.cert_chain.empty() || pair.private_key.empty()) {
+      *error = "cannot read the TLS files (--tls-cert " + config_.tls_cert + ", --tls-key " + config_.tls_key +
+               (config_.tls_client_ca.empty() ? "" : ", --tls-client-ca " + config_.tls_client_ca) + ")";
+      return false;
+    }
+    so.pem_key_cert_pairs.push_back(std::move(pair));
+    creds = grpc::SslServerCredentials(so);
+  }
+
   storage::Status st;
   if (config_.db_path.empty()) {
     config_.db_path = storage::default_database_path(&st);
@@ -26,7 +83,9 @@ bool ServerApp::start(std::string* error) {
       return false;
     }
   }
-  store_ = storage::Store::open(config_.db_path, storage::StoreOptions{}, &st);
+  storage::StoreOptions so;
+  so.max_bytes = config_.db_max_bytes;
+  store_ = storage::Store::open(config_.db_path, so, &st);
   if (!store_) {
     *error = "cannot open database " + config_.db_path + ": " + st.message;
     return false;
@@ -41,22 +100,23 @@ bool ServerApp::start(std::string* error) {
   eo.workers = config_.workers > 0 ? config_.workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   eo.default_wall_time = config_.default_wall_time;
   eo.max_wall_time = config_.limits.max_wall_time;
+  eo.max_running_per_user = config_.limits.max_running_per_user;
   eo.artifact_root = config_.artifact_dir.empty()
                          ? (std::filesystem::path(config_.db_path).parent_path() / "fsdyn-artifacts").string()
                          : config_.artifact_dir;
   executor_ = std::make_unique<LocalExecutor>(*store_, eo);
-  service_ = std::make_unique<RunService>(*store_, *executor_, config_.limits);
+  service_ = std::make_unique<RunService>(*store_, *executor_, config_.limits, auth);
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
-  builder.AddListeningPort(config_.host + ":" + std::to_string(config_.grpc_port), grpc::InsecureServerCredentials(), &grpc_port_);
+  builder.AddListeningPort(config_.host + ":" + std::to_string(config_.grpc_port), creds, &grpc_port_);
   builder.SetMaxReceiveMessageSize(static_cast<int>(config_.max_message_bytes));
   builder.SetMaxSendMessageSize(-1);  // ReadTimeHistory answers may exceed 4 MiB; bounded by max_history_points
   builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
   builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
-  grpc_services_.push_back(std::make_unique<GrpcRunsService>(*service_, config_.token));
-  grpc_services_.push_back(std::make_unique<GrpcAnalysisService>(*service_, config_.token));
+  grpc_services_.push_back(std::make_unique<GrpcRunsService>(*service_, tokens));
+  grpc_services_.push_back(std::make_unique<GrpcAnalysisService>(*service_, tokens));
   for (auto& s : grpc_services_) builder.RegisterService(s.get());
   grpc_server_ = builder.BuildAndStart();
   if (!grpc_server_ || grpc_port_ <= 0) {
@@ -69,8 +129,13 @@ bool ServerApp::start(std::string* error) {
     HttpOptions ho;
     ho.host = config_.host;
     ho.port = config_.http_port;
-    ho.token = config_.token;
+    ho.tokens = tokens;
+    ho.max_body_bytes = config_.max_message_bytes;
+    ho.tls_cert = config_.tls_cert;
+    ho.tls_key = config_.tls_key;
+    ho.tls_client_ca = config_.tls_client_ca;
     http_ = std::make_unique<HttpGateway>(*service_, *executor_, ho);
+    if (!http_->valid(error)) return false;
     http_port_ = http_->bind();
     if (http_port_ <= 0) {
       *error = "cannot listen for HTTP on " + config_.host + ":" + std::to_string(config_.http_port);
@@ -81,7 +146,9 @@ bool ServerApp::start(std::string* error) {
   executor_->start();
   executor_->wake();  // runs left in the queue by an earlier process
   log_event(LogLevel::kInfo, "server_started",
-            {{"db", config_.db_path}, {"grpc_port", grpc_port_}, {"http_port", http_port_}, {"workers", eo.workers}});
+            {{"db", config_.db_path}, {"grpc_port", grpc_port_}, {"http_port", http_port_}, {"workers", eo.workers},
+             {"auth", auth ? "tokens" : "off"}, {"users", static_cast<int64_t>(tokens->size())},
+             {"tls", tls ? (config_.tls_client_ca.empty() ? "on" : "mtls") : "off"}});
   return true;
 }
 

@@ -24,11 +24,15 @@ struct ServerConfig {
   int grpc_port = 7450;         // 0 = any free port
   int http_port = 7451;         // 0 = any free port; -1 = no HTTP gateway
   int workers = 0;              // 0 = hardware threads
-  std::string token;            // bearer token; empty = no auth
+  std::string token;            // single admin bearer token; empty = none
+  std::string token_file;       // "token user role" lines (server/token_file.h); empty = none
+  std::string tls_cert, tls_key;  // PEM files: TLS on both ports when set
+  std::string tls_client_ca;    // PEM file: client certificates signed by it are required (mTLS)
+  int64_t db_max_bytes = 0;     // size cap of the database file (0 = the disk's size)
   std::string artifact_dir;     // field files of runs; empty = next to the database
   ServerLimits limits;
   std::chrono::milliseconds default_wall_time{std::chrono::hours(1)};
-  size_t max_message_bytes = 64 << 20;  // gRPC receive limit for requests
+  size_t max_message_bytes = 64 << 20;  // request size limit: gRPC messages and HTTP bodies
 };
 
 class ServerApp {
@@ -36,8 +40,9 @@ class ServerApp {
   explicit ServerApp(ServerConfig config);
   ~ServerApp();
 
-  // Opens the store, requeues interrupted runs, starts workers and both transports. On failure returns false
-  // with *error set.
+  // Loads the tokens, opens the store, requeues interrupted runs, starts workers and both transports. On
+  // failure returns false with *error set (every token-file problem, one a line). Warnings (e.g. a token file
+  // others may read) are logged.
   bool start(std::string* error);
   int grpc_port() const { return grpc_port_; }
   int http_port() const { return http_port_; }

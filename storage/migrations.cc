@@ -79,9 +79,17 @@ ALTER TABLE runs ADD COLUMN note TEXT NOT NULL DEFAULT '';
 CREATE INDEX runs_queue ON runs(state, priority DESC, create_time, id);
 )sql";
 
+// Version 3: runs belong to their submitter (docs/operations.md "Authentication"): the owner index serves a
+// user's ListRuns and the per-user counts of queued runs (owner = ?, state = ?). Runs stored before
+// authentication existed keep the owner they were given ("local"), which only an admin sees.
+constexpr const char* kV3 = R"sql(
+CREATE INDEX runs_owner ON runs(owner, state, create_time);
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "runs, labels, channels, chunks", kV1},
     {2, "runs.note and the queue index", kV2},
+    {3, "the owner index", kV3},
 };
 
 void rollback_quietly(Db& db) { sqlite3_exec(db.raw(), "ROLLBACK", nullptr, nullptr, nullptr); }

@@ -19,6 +19,14 @@ void cut_locked(WriterBuffer& b, WriteQueue& queue, bool backpressure) {
   WriteOp op;
   op.bytes = batch->bytes();
   op.apply = [batch](WriterState& w) { return op_insert_chunks(w, *batch); };
+  std::weak_ptr<WriterBuffer> weak = b.weak_from_this();
+  op.done = [weak](const Status& st) {
+    if (st.ok()) return;
+    if (auto buffer = weak.lock()) {
+      std::lock_guard lock(buffer->failure_mu);
+      if (buffer->failure.ok()) buffer->failure = st;
+    }
+  };
   queue.submit(std::move(op), backpressure);  // refused only after close: the samples are then dropped
 }
 
@@ -46,6 +54,11 @@ void RunWriterImpl::append_row(double t, const double* values, int count) {
   if (static_cast<int>(b.t.size()) >= (b.cut_any ? b.chunk_samples : b.first_chunk_samples)) {
     cut_locked(b, *queue_, true);
   }
+}
+
+Status RunWriterImpl::status() const {
+  std::lock_guard lock(buffer_->failure_mu);
+  return buffer_->failure;
 }
 
 void RunWriterImpl::flush(bool wait) {

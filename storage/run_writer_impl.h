@@ -21,7 +21,7 @@
 
 namespace fsdyn::storage::detail {
 
-struct WriterBuffer {
+struct WriterBuffer : std::enable_shared_from_this<WriterBuffer> {
   WriterBuffer(std::string id, uint64_t gen, int n_channels, int chunk, int first_chunk)
       : run_id(std::move(id)),
         generation(gen),
@@ -40,6 +40,11 @@ struct WriterBuffer {
   std::vector<std::vector<double>> v;
   std::chrono::steady_clock::time_point first_row_time;  // when the oldest buffered row was appended
   bool cut_any = false;                                  // a chunk has been cut (the first one is shorter)
+
+  // The first failed chunk write (set on the writer thread by the op's done callback). Its own mutex: the
+  // writer thread must never wait for mu, which a producer holds while it waits for queue space.
+  mutable std::mutex failure_mu;
+  Status failure;
 };
 
 // Submits the buffered rows, if any, as one ChunkBatch. Requires: b.mu held by the caller.
@@ -54,6 +59,7 @@ class RunWriterImpl : public RunWriter {
   void append_row(double t, const double* values, int count) override;
   void flush(bool wait) override;
   int64_t samples_written() const override { return samples_; }
+  Status status() const override;
 
  private:
   std::shared_ptr<WriteQueue> queue_;

@@ -37,6 +37,7 @@ Status validate_options(const std::string& path, const StoreOptions& o) {
   if (o.first_chunk_samples < 0) add("options.first_chunk_samples: must be >= 0");
   if (o.busy_timeout.count() < 0) add("options.busy_timeout: must be >= 0 ms");
   if (o.max_queued_bytes <= 0) add("options.max_queued_bytes: must be > 0");
+  if (o.max_bytes < 0) add("options.max_bytes: must be >= 0");
   return problems.empty() ? Status::Ok() : Status::InvalidArgument(problems);
 }
 
@@ -101,6 +102,12 @@ std::unique_ptr<Store> SqliteStore::open(const std::string& path, const StoreOpt
         "PRAGMA cache_size = -32768");
     st = migrate(*db);
     if (!st.ok()) return nullptr;
+    if (options.max_bytes > 0) {
+      // Per connection; only the writer grows the file. At least the pages in use, so that the open works.
+      const int64_t page = std::stoll(db->query_text("PRAGMA page_size"));
+      const int64_t pages = std::max<int64_t>(options.max_bytes / page, std::stoll(db->query_text("PRAGMA page_count")));
+      db->exec("PRAGMA max_page_count = " + std::to_string(pages));
+    }
     if (options.open_check != StoreOptions::OpenCheck::kNone) {
       const bool full = options.open_check == StoreOptions::OpenCheck::kFull;
       std::string result = check_result(*db, full ? "PRAGMA integrity_check" : "PRAGMA quick_check");
@@ -157,6 +164,10 @@ RunPage SqliteStore::list_runs(const RunQuery& q) {
   if (q.kind) {
     where += " AND kind = ?";
     params.emplace_back(*q.kind);
+  }
+  if (q.owner) {
+    where += " AND owner = ?";
+    params.emplace_back(*q.owner);
   }
   if (!q.states.empty()) {
     where += " AND state IN (";
@@ -223,9 +234,9 @@ Status SqliteStore::delete_run(const std::string& id) {
 
 // --- queue ---
 
-std::optional<RunRecord> SqliteStore::claim_next_run() {
+std::optional<RunRecord> SqliteStore::claim_next_run(const std::vector<std::string>& skip_owners) {
   std::optional<RunRecord> claimed;
-  Status st = queue_->call([&claimed](WriterState& w) { return op_claim_next_run(w, &claimed); });
+  Status st = queue_->call([&](WriterState& w) { return op_claim_next_run(w, skip_owners, &claimed); });
   if (!st.ok()) {
     std::fprintf(stderr, "fsdyn storage: claim_next_run: %s\n", st.message.c_str());
     return std::nullopt;

@@ -29,7 +29,8 @@ class SqliteStore : public Store {
   RunPage list_runs(const RunQuery& query) override;
   Status delete_run(const std::string& id) override;
 
-  std::optional<RunRecord> claim_next_run() override;
+  std::optional<RunRecord> claim_next_run(const std::vector<std::string>& skip_owners) override;
+  using Store::claim_next_run;
   std::vector<std::string> requeue_interrupted_runs(std::vector<std::string>* cancelled) override;
   Status requeue_run(const std::string& id, const std::string& note) override;
   Status request_cancel(const std::string& id, RunRecord* after) override;

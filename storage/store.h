@@ -32,7 +32,9 @@ const char* to_string(RunState s);  // "QUEUED", ...
 
 // Result of a fallible storage call. code follows the gRPC canonical codes by name.
 struct Status {
-  enum class Code { kOk, kNotFound, kAlreadyExists, kFailedPrecondition, kInvalidArgument, kDataLoss, kInternal };
+  // kResourceExhausted: the database is full (SQLITE_FULL: the disk, or StoreOptions::max_bytes).
+  enum class Code { kOk, kNotFound, kAlreadyExists, kFailedPrecondition, kInvalidArgument, kDataLoss, kInternal,
+                    kResourceExhausted };
   Code code = Code::kOk;
   std::string message;
   bool ok() const { return code == Code::kOk; }
@@ -43,6 +45,7 @@ struct Status {
   static Status InvalidArgument(std::string m) { return {Code::kInvalidArgument, std::move(m)}; }
   static Status DataLoss(std::string m) { return {Code::kDataLoss, std::move(m)}; }
   static Status Internal(std::string m) { return {Code::kInternal, std::move(m)}; }
+  static Status ResourceExhausted(std::string m) { return {Code::kResourceExhausted, std::move(m)}; }
 };
 
 // Microseconds since the Unix epoch; 0 = unset.
@@ -101,6 +104,7 @@ struct Chunk {
 // ListRuns query. Every field is an AND-ed filter; empty/unset = no filter.
 struct RunQuery {
   std::optional<std::string> kind;
+  std::optional<std::string> owner;             // runs of this owner only (per-user isolation)
   std::vector<RunState> states;                 // any of
   std::map<std::string, std::string> labels;    // all must match exactly
   std::optional<Micros> created_after;          // create_time > value
@@ -130,6 +134,10 @@ struct StoreOptions {
   // Check run by open: kQuick = PRAGMA quick_check (O(size), skips index/table cross-checks; default),
   // kFull = PRAGMA integrity_check, kNone = none (benchmarks). A failed check refuses the open (DataLoss).
   enum class OpenCheck { kNone, kQuick, kFull } open_check = OpenCheck::kQuick;
+  // Size cap of the database file (PRAGMA max_page_count on the write connection), 0 = none. A write that
+  // would grow the file past it fails with ResourceExhausted, as a full disk does; the run whose samples it
+  // carried sees it in RunWriter::status() (docs/operations.md "Full disk").
+  int64_t max_bytes = 0;
 };
 
 class RunWriter;
@@ -158,8 +166,10 @@ class Store {
 
   // --- queue ---
   // Atomically takes the QUEUED run with the highest priority, oldest first, and marks it RUNNING with
-  // start_time = now and attempt + 1. nullopt when the queue is empty.
-  virtual std::optional<RunRecord> claim_next_run() = 0;
+  // start_time = now and attempt + 1, skipping runs whose owner is in skip_owners (owners at their limit of
+  // running runs). nullopt when no run qualifies.
+  virtual std::optional<RunRecord> claim_next_run(const std::vector<std::string>& skip_owners) = 0;
+  std::optional<RunRecord> claim_next_run() { return claim_next_run(std::vector<std::string>{}); }
   // At start-up: every run left RUNNING by a previous process is put back to QUEUED (its stored chunks are
   // kept until the next attempt's begin_results, progress is cleared, note = "requeued after restart (was
   // RUNNING)"). Returns those ids. A run left CANCELLING is not rerun: it becomes CANCELLED (note "cancelled at
@@ -228,6 +238,9 @@ class RunWriter {
   virtual void flush(bool wait) = 0;
   // Values appended so far (rows x channels), committed or not.
   virtual int64_t samples_written() const = 0;
+  // Ok, or the first failure of a chunk write of this writer (e.g. ResourceExhausted when the database is
+  // full): samples from that chunk on were not stored. Thread-safe.
+  virtual Status status() const = 0;
 };
 
 }  // namespace fsdyn::storage

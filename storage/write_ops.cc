@@ -104,15 +104,26 @@ Status op_insert_run(WriterState& w, const RunRecord& run, std::optional<RunReco
   return Status::Ok();
 }
 
-Status op_claim_next_run(WriterState& w, std::optional<RunRecord>* claimed) {
+Status op_claim_next_run(WriterState& w, const std::vector<std::string>& skip_owners,
+                         std::optional<RunRecord>* claimed) {
   claimed->reset();
   std::string id;
-  {
+  if (skip_owners.empty()) {
     // Served by the runs_queue index (state, priority DESC, create_time, id): one seek, no sort.
     auto s = w.db.use("SELECT id FROM runs WHERE state = ? ORDER BY priority DESC, create_time ASC, id ASC LIMIT 1");
     s->bind(1, static_cast<int>(RunState::kQueued));
     if (!s->step()) return Status::Ok();
     id = s->text(0);
+  } else {
+    // The same index walk, passing over the skipped owners' runs; not cached: the IN list varies in length.
+    std::string sql = "SELECT id FROM runs WHERE state = ? AND owner NOT IN (";
+    for (size_t i = 0; i < skip_owners.size(); ++i) sql += i ? ", ?" : "?";
+    sql += ") ORDER BY priority DESC, create_time ASC, id ASC LIMIT 1";
+    Stmt s(w.db.raw(), sql);
+    s.bind(1, static_cast<int>(RunState::kQueued));
+    for (size_t i = 0; i < skip_owners.size(); ++i) s.bind(static_cast<int>(i) + 2, std::string_view(skip_owners[i]));
+    if (!s.step()) return Status::Ok();
+    id = s.text(0);
   }
   {
     auto s = w.db.use(std::string("UPDATE runs SET state = ?, start_time = ?, end_time = 0, attempt = attempt + 1, ") +

@@ -26,7 +26,7 @@ struct ChunkBatch {
 };
 
 Status op_insert_run(WriterState& w, const RunRecord& run, std::optional<RunRecord>* existing);
-Status op_claim_next_run(WriterState& w, std::optional<RunRecord>* claimed);
+Status op_claim_next_run(WriterState& w, const std::vector<std::string>& skip_owners, std::optional<RunRecord>* claimed);
 Status op_requeue_interrupted(WriterState& w, std::vector<std::string>* requeued, std::vector<std::string>* cancelled);
 Status op_requeue_run(WriterState& w, const std::string& id, const std::string& note);
 Status op_request_cancel(WriterState& w, const std::string& id, RunRecord* after);

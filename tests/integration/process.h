@@ -50,6 +50,7 @@ class ServerProcess {
   void kill_hard();
 
   bool running() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }  // for /proc/<pid> figures (resident memory of the load test)
   int grpc_port() const { return grpc_port_; }
   int http_port() const { return http_port_; }
   std::string grpc_address() const { return "127.0.0.1:" + std::to_string(grpc_port_); }

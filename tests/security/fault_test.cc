@@ -1,0 +1,206 @@
+// Faults through a real fsdynd (issue 8 "Tests: Faults"; docs/operations.md "Crashes" and "Full disk"):
+//  - SIGKILL during heavy ingestion (two workers writing 1 kHz histories): on restart SQLite's
+//    PRAGMA integrity_check answers "ok" (https://sqlite.org/pragma.html#pragma_integrity_check), every run
+//    that had SUCCEEDED before the kill has every sample it had then, and no run is left stuck: the
+//    interrupted ones are requeued and complete.
+//  - a size-capped database (--db-max-bytes): the run that fills it ends FAILED with reason DISK_FULL, the
+//    server keeps serving (health, reads, lists), and after the failed run is deleted new runs succeed.
+//  - clients that disconnect mid-stream (gRPC cancel, HTTP close) leave no stream open on the server
+//    (/metrics fsdyn_streams_open returns to 0) and the server keeps serving.
+#include <sqlite3.h>
+
+#include <map>
+#include <regex>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include "tests/integration/harness.h"
+#include "tests/security/secure_server.h"
+
+namespace fsdyn::security {
+namespace {
+
+using fsdyn::integration::Harness;
+using fsdyn::integration::is_terminal;
+using RunMsg = fsdyn::v1::Run;
+
+std::string integrity_check(const std::string& db_path) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(db_path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+    std::string m = db ? sqlite3_errmsg(db) : "open failed";
+    sqlite3_close(db);
+    return m;
+  }
+  sqlite3_busy_timeout(db, 5000);
+  sqlite3_stmt* st = nullptr;
+  std::string result;
+  if (sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &st, nullptr) == SQLITE_OK) {
+    while (sqlite3_step(st) == SQLITE_ROW) result += reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+  } else {
+    result = sqlite3_errmsg(db);
+  }
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  return result;
+}
+
+// Samples per channel of a run as ReadTimeHistory returns them.
+std::map<std::string, int64_t> sample_counts(Harness& h, const std::string& id) {
+  fsdyn::v1::ReadTimeHistoryRequest req;
+  req.set_id(id);
+  fsdyn::v1::TimeHistory out;
+  auto ctx = h.conn().context(std::chrono::milliseconds(30000));
+  const grpc::Status s = h.conn().runs().ReadTimeHistory(ctx.get(), req, &out);
+  EXPECT_TRUE(s.ok()) << s.error_message();
+  std::map<std::string, int64_t> counts;
+  for (const auto& series : out.series()) counts[series.channel()] = series.t_size();
+  return counts;
+}
+
+// The example at `rate` samples per second, running for about `wall_seconds`.
+fsdyn::v1::RunSpec heavy(Harness& h, const fsdyn::v1::Example& ex, double wall_seconds, double rate) {
+  fsdyn::v1::RunSpec spec = h.long_spec(ex, wall_seconds);
+  spec.mutable_rig()->set_sample_rate(rate);
+  return spec;
+}
+
+std::string create(Harness& h, const fsdyn::v1::RunSpec& spec) {
+  fsdyn::v1::CreateRunRequest r;
+  *r.mutable_spec() = spec;
+  return h.create(r).id();
+}
+
+int64_t metric(Harness& h, const std::string& name) {
+  httplib::Client http("127.0.0.1", h.server().http_port());
+  auto res = http.Get("/metrics", {{"Authorization", std::string("Bearer ") + kAdminToken}});
+  if (!res || res->status != 200) return -1;
+  std::smatch m;
+  if (!std::regex_search(res->body, m, std::regex("\n" + name + " (-?[0-9]+)"))) return -1;
+  return std::stoll(m[1]);
+}
+
+TEST(FaultTest, SigkillDuringHeavyIngestionLosesNoCommittedSampleAndLeavesNoRunStuck) {
+  Harness h({"--token", kAdminToken}, 2);
+  ASSERT_TRUE(h.start());
+  FSDYN_REQUIRE_KIND(h, "rig", ex);
+  const fsdyn::v1::RunSpec spec = heavy(h, ex, 0.6, 1000);
+  std::vector<std::string> ids;
+  for (int i = 0; i < 8; ++i) ids.push_back(create(h, spec));
+  // Kill once some runs have finished and others are mid-write.
+  std::map<std::string, std::map<std::string, int64_t>> committed;
+  for (int i = 0; i < 600; ++i) {
+    int done = 0, running = 0;
+    for (const auto& id : ids) {
+      const RunMsg r = h.get(id);
+      done += r.state() == RunMsg::SUCCEEDED;
+      running += r.state() == RunMsg::RUNNING && r.last_seq() > 0;
+    }
+    if (done >= 2 && running >= 1) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (const auto& id : ids)
+    if (h.get(id).state() == RunMsg::SUCCEEDED) committed[id] = sample_counts(h, id);
+  ASSERT_GE(committed.size(), 2u);
+  ASSERT_LT(committed.size(), ids.size()) << "every run finished before the kill: nothing was mid-write";
+  h.server().kill_hard();
+
+  EXPECT_EQ(integrity_check(h.db_path()), "ok");
+  ASSERT_TRUE(h.start());
+  for (const auto& [id, counts] : committed) {
+    const auto after = sample_counts(h, id);
+    EXPECT_EQ(after, counts) << "run " << id << " lost samples it had committed";
+    for (const auto& [channel, n] : counts) EXPECT_GT(n, 0) << channel;
+  }
+  int requeued = 0;
+  for (const auto& id : ids) {
+    const RunMsg r = h.wait_terminal(id, 120);
+    EXPECT_EQ(r.state(), RunMsg::SUCCEEDED) << id << ": " << r.error().message();
+    requeued += r.attempt() > 1;
+  }
+  EXPECT_GE(requeued, 1);  // at least the run that was mid-write ran again
+  EXPECT_EQ(integrity_check(h.db_path()), "ok");
+}
+
+TEST(FaultTest, FullDatabaseFailsTheRunCleanlyAndTheServerKeepsServing) {
+  Harness h({"--token", kAdminToken, "--db-max-bytes", "2000000"}, 1);
+  ASSERT_TRUE(h.start());
+  FSDYN_REQUIRE_KIND(h, "rig", ex);
+  // ~ 40 channels x 16 bytes x 1 kHz: the 2 MB cap fills within a second or two of simulated writing.
+  const std::string big = create(h, heavy(h, ex, 4.0, 1000));
+  const RunMsg failed = h.wait_terminal(big, 120);
+  ASSERT_EQ(failed.state(), RunMsg::FAILED);
+  EXPECT_EQ(failed.error().reason(), "DISK_FULL");
+  EXPECT_NE(failed.error().message().find("full"), std::string::npos) << failed.error().message();
+  EXPECT_GT(failed.last_seq(), 0);  // what fitted was kept
+
+  // Still serving: health, reads of the failed run, lists.
+  httplib::Client http("127.0.0.1", h.server().http_port());
+  EXPECT_EQ(http.Get("/healthz")->status, 200);
+  EXPECT_FALSE(sample_counts(h, big).empty());
+  fsdyn::v1::ListRunsResponse list;
+  auto lctx = h.conn().context();
+  EXPECT_TRUE(h.conn().runs().ListRuns(lctx.get(), {}, &list).ok());
+  // Deleting the failed run frees its pages: a nominal run then fits and succeeds.
+  fsdyn::v1::DeleteRunRequest d;
+  d.set_id(big);
+  fsdyn::v1::DeleteRunResponse dr;
+  auto dctx = h.conn().context();
+  ASSERT_TRUE(h.conn().runs().DeleteRun(dctx.get(), d, &dr).ok());
+  fsdyn::v1::CreateRunRequest nominal;
+  nominal.set_example(ex.name());
+  const RunMsg ok = h.wait_terminal(h.create(nominal).id(), 60);
+  EXPECT_EQ(ok.state(), RunMsg::SUCCEEDED) << ok.error().message();
+  EXPECT_EQ(integrity_check(h.db_path()), "ok");
+}
+
+TEST(FaultTest, ClientsThatDisconnectMidStreamLeakNoStream) {
+  Harness h({"--token", kAdminToken}, 1);
+  ASSERT_TRUE(h.start());
+  FSDYN_REQUIRE_KIND(h, "rig", ex);
+  const std::string id = create(h, h.long_spec(ex, 8.0));
+  h.wait_state(id, RunMsg::RUNNING, 20);
+  ASSERT_EQ(metric(h, "fsdyn_streams_open"), 0);
+  fsdyn::v1::StreamRunResultsRequest sr;
+  sr.set_id(id);
+  std::vector<std::unique_ptr<grpc::ClientContext>> ctxs;
+  std::vector<std::unique_ptr<grpc::ClientReader<fsdyn::v1::ResultChunk>>> readers;
+  for (int i = 0; i < 20; ++i) {
+    ctxs.push_back(h.conn().context(std::chrono::milliseconds(-1)));
+    readers.push_back(h.conn().runs().StreamRunResults(ctxs.back().get(), sr));
+    fsdyn::v1::ResultChunk c;
+    ASSERT_TRUE(readers.back()->Read(&c));
+  }
+  std::vector<std::thread> http_clients;
+  std::atomic<int> http_started{0};
+  for (int i = 0; i < 10; ++i) {
+    http_clients.emplace_back([&] {
+      httplib::Client http("127.0.0.1", h.server().http_port());
+      http.Get("/v1/runs/" + id + "/results:stream", {{"Authorization", std::string("Bearer ") + kAdminToken}},
+               [&](const char*, size_t) { ++http_started; return false; });  // hang up after the first bytes
+    });
+  }
+  for (auto& t : http_clients) t.join();
+  EXPECT_EQ(http_started.load(), 10);
+  EXPECT_GE(metric(h, "fsdyn_streams_open"), 20);  // the gRPC ones are still open
+  for (auto& c : ctxs) c->TryCancel();
+  readers.clear();
+  ctxs.clear();
+  int64_t open = -1;
+  for (int i = 0; i < 100 && open != 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    open = metric(h, "fsdyn_streams_open");
+  }
+  EXPECT_EQ(open, 0) << "streams left open on the server after their clients went away";
+  EXPECT_EQ(h.get(id).state(), RunMsg::RUNNING);  // the run itself is untouched
+  fsdyn::v1::CancelRunRequest c;
+  c.set_id(id);
+  RunMsg run;
+  auto cctx = h.conn().context();
+  EXPECT_TRUE(h.conn().runs().CancelRun(cctx.get(), c, &run).ok());
+  EXPECT_EQ(h.wait_terminal(id, 30).state(), RunMsg::CANCELLED);
+}
+
+}  // namespace
+}  // namespace fsdyn::security
