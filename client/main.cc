@@ -4,9 +4,11 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "solvers/common/heap_reuse.h"
 #include "client/commands.h"
 
 int main(int argc, char** argv) {
+  fsdyn::keep_large_allocations_mapped();  // big history answers parse into warm heap
   using namespace fsdyn::client;
   CLI::App app{"fsdyn: submit, watch and query simulation runs on an fsdynd server"};
   app.require_subcommand(1);

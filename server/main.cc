@@ -10,10 +10,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "solvers/common/heap_reuse.h"
 #include "server/log.h"
 #include "server/server_app.h"
 
 int main(int argc, char** argv) {
+  fsdyn::keep_large_allocations_mapped();  // big history answers reuse warm heap (solvers/common/heap_reuse.h)
   using namespace fsdyn::server;
   ServerConfig cfg;
   CLI::App app{"fsdynd: fluid-structure dynamics simulation server"};

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "solvers/common/heap_reuse.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <thread>
@@ -15,6 +17,7 @@ bool terminal(fsdyn::v1::Run::State s) {
 }  // namespace
 
 BenchServer::BenchServer(int workers, std::vector<std::string> extra) {
+  keep_large_allocations_mapped();  // as fsdynd and fsdyn do (solvers/common/heap_reuse.h)
   server_ = std::make_unique<integration::ServerProcess>(tmp_.path() + "/bench.db", std::move(extra), workers);
   if (!server_->start()) {
     fmt::print(stderr, "fsdynd did not start: {}\n", server_->error());
