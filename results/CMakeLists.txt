@@ -14,7 +14,13 @@ pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 add_library(fsdyn_results STATIC
   ticks.cc plot_frame.cc render.cc colour_map.cc contour.cc
   csv_table.cc compare.cc run_data.cc
-  line_plot.cc sweep_map.cc beam_shapes.cc surface_profiles.cc vti_image.cc vof_slice.cc
+  line_plot.cc sweep_map.cc beam_shapes.cc surface_profiles.cc vti_image.cc vof_slice.cc view.cc
   hdf5_export.cc csv_export.cc vtk_export.cc)
 target_include_directories(fsdyn_results PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsdyn_results PUBLIC fsdyn_proto fsdyn_common PRIVATE PkgConfig::CAIRO PkgConfig::HDF5)
+
+# Benchmarks (bench/results): the top-level CMakeLists adds bench/ folders of solvers, storage and server only,
+# so this library adds its own.
+if(FSDYN_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/results/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/results ${PROJECT_BINARY_DIR}/bench/results)
+endif()
