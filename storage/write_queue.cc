@@ -98,14 +98,23 @@ void WriteQueue::run_batch(std::vector<WriteOp>* ops) {
   WriterState* state = state_.get();
 
   std::vector<Status> results(ops->size());
+  std::vector<size_t> pending(ops->size());
+  for (size_t i = 0; i < pending.size(); ++i) pending[i] = i;
   Status batch_status;
-  try {
-    db_->cached("BEGIN IMMEDIATE").run();
-  } catch (const SqlError& e) {
-    batch_status = to_status(e, "starting a write transaction");
-  }
-  if (batch_status.ok()) {
-    for (size_t i = 0; i < ops->size(); ++i) {
+  // Some errors (SQLITE_FULL, SQLITE_IOERR, SQLITE_NOMEM; https://sqlite.org/lang_transaction.html "Response
+  // To Errors Within A Transaction") may roll back the whole transaction, savepoints included. Then the
+  // failing operation keeps its error and the batch is applied again from the start without it, so that one
+  // write that does not fit (a full disk) never takes the others of its batch with it.
+  for (bool again = true; again;) {
+    again = false;
+    batch_status = Status::Ok();
+    try {
+      db_->cached("BEGIN IMMEDIATE").run();
+    } catch (const SqlError& e) {
+      batch_status = to_status(e, "starting a write transaction");
+    }
+    for (size_t k = 0; batch_status.ok() && k < pending.size(); ++k) {
+      const size_t i = pending[k];
       try {
         db_->cached("SAVEPOINT op").run();
         try {
@@ -114,6 +123,13 @@ void WriteQueue::run_batch(std::vector<WriteOp>* ops) {
           results[i] = to_status(e, "write");
         } catch (const std::exception& e) {
           results[i] = Status::Internal(std::string("write: ") + e.what());
+        }
+        if (!results[i].ok() && sqlite3_get_autocommit(db_->raw()) != 0) {
+          state->last_seq.clear();  // it may describe rows that were rolled back
+          pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(k));
+          again = !pending.empty();
+          if (!again) batch_status = Status::Ok();
+          break;
         }
         if (!results[i].ok()) db_->cached("ROLLBACK TO op").run();
         db_->cached("RELEASE op").run();
@@ -124,7 +140,7 @@ void WriteQueue::run_batch(std::vector<WriteOp>* ops) {
       }
     }
   }
-  if (batch_status.ok()) {
+  if (batch_status.ok() && !pending.empty()) {
     try {
       db_->cached("COMMIT").run();
     } catch (const SqlError& e) {
@@ -134,7 +150,7 @@ void WriteQueue::run_batch(std::vector<WriteOp>* ops) {
   if (!batch_status.ok()) {
     sqlite3_exec(db_->raw(), "ROLLBACK", nullptr, nullptr, nullptr);
     state->last_seq.clear();
-    for (auto& r : results) r = batch_status;
+    for (size_t i : pending) results[i] = batch_status;
   }
   {
     std::lock_guard lock(mu_);

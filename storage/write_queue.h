@@ -6,7 +6,9 @@
 // failing operation never undoes the others); COMMIT. Only after COMMIT are the operations' done callbacks
 // run and waiters on wait_commit woken: a caller that waits for its operation sees a committed result.
 // Invariants: operations apply in submission order; a failed COMMIT fails every operation of its batch and
-// clears the writer-state caches (they may describe rolled-back rows).
+// clears the writer-state caches (they may describe rolled-back rows). An operation whose error rolled back
+// the whole transaction (SQLITE_FULL and the like) keeps its error and the rest of its batch is applied
+// again without it (their apply runs twice: it must not depend on running once, beyond the caches).
 // Thread safety: submit/call/wait_commit/close from any thread; apply and tick run on the writer thread only,
 // and must not call call() (it would wait for itself).
 #pragma once

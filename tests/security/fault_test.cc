@@ -17,6 +17,7 @@
 #include <httplib.h>
 
 #include "tests/integration/harness.h"
+#include "tests/security/run_error.h"
 #include "tests/security/secure_server.h"
 
 namespace fsdyn::security {
@@ -131,7 +132,7 @@ TEST(FaultTest, FullDatabaseFailsTheRunCleanlyAndTheServerKeepsServing) {
   const std::string big = create(h, heavy(h, ex, 4.0, 1000));
   const RunMsg failed = h.wait_terminal(big, 120);
   ASSERT_EQ(failed.state(), RunMsg::FAILED);
-  EXPECT_EQ(failed.error().reason(), "DISK_FULL");
+  EXPECT_EQ(error_reason(failed), "DISK_FULL");
   EXPECT_NE(failed.error().message().find("full"), std::string::npos) << failed.error().message();
   EXPECT_GT(failed.last_seq(), 0);  // what fitted was kept
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "server/run_service.h"
+#include "tests/security/run_error.h"
 
 namespace fsdyn::server {
 namespace {
@@ -66,9 +67,10 @@ TEST(SolverFault, AThrowingSolverFailsOnlyItsOwnRun) {
   executor.start();
   std::vector<std::string> ids;
   for (const std::string title : {"ok-1", "throw", "ok-2"}) {
-    fsdyn::v1::ListExamplesRequest le;
+    const auto examples = service.list_examples(fsdyn::v1::ListExamplesRequest{});
+    ASSERT_TRUE(examples.ok());
     fsdyn::v1::RunSpec spec;
-    for (const auto& e : service.list_examples(le).value().examples())
+    for (const auto& e : examples.value().examples())
       if (e.name() == "rig/seed_nominal") spec = e.spec();
     spec.set_title(title);
     fsdyn::v1::CreateRunRequest r;
@@ -86,7 +88,7 @@ TEST(SolverFault, AThrowingSolverFailsOnlyItsOwnRun) {
   }
   EXPECT_EQ(done[0].state(), fsdyn::v1::Run::SUCCEEDED);
   EXPECT_EQ(done[1].state(), fsdyn::v1::Run::FAILED);
-  EXPECT_EQ(done[1].error().reason(), "INTERNAL");
+  EXPECT_EQ(security::error_reason(done[1]), "INTERNAL");
   EXPECT_NE(done[1].error().message().find("injected fault"), std::string::npos) << done[1].error().message();
   EXPECT_EQ(done[2].state(), fsdyn::v1::Run::SUCCEEDED);  // same worker, after the throw
   executor.shutdown();

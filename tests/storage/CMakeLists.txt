@@ -5,6 +5,7 @@ add_executable(fsdyn_storage_tests
   store_concurrency_test.cc
   store_crash_test.cc
   store_migrations_test.cc
+  store_owner_test.cc
   store_queue_test.cc
   store_results_test.cc
   store_runs_test.cc

@@ -1,0 +1,10 @@
+// libFuzzer target spec_json: one input through fsdyn::fuzz::one_spec_json (fuzz/fuzz_service.h says what it exercises).
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz/fuzz_service.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  fsdyn::fuzz::one_spec_json(data, size);
+  return 0;
+}
