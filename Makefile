@@ -20,7 +20,8 @@ DEB_PACKAGES := build-essential cmake pkg-config \
   libcpp-httplib-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libssl-dev openssl \
   python3 python3-grpcio python3-protobuf \
-  calculix-ccx
+  calculix-ccx \
+  libcairo2-dev libhdf5-dev hdf5-tools
 
 # Only `make fuzz` needs these (libFuzzer ships with clang's runtime libraries), so `make test` does not.
 FUZZ_PACKAGES := clang libclang-rt-dev

@@ -1,6 +1,6 @@
 // The command groups of the `fsdyn` CLI (docs/cli.md), one file each: submit, list/get/cancel/delete
-// (cmd_runs.cc), watch, history, examples, rig. Each add_*_command registers its subcommands on the app; the
-// callback of the one that runs stores the process exit code in `exit_code`:
+// (cmd_runs.cc), watch, history, examples, rig, plot, compare, export. Each add_*_command registers its
+// subcommands on the app; the callback of the one that runs stores the process exit code in `exit_code`:
 //   0 success, 1 run failed or cancelled (or an unexpected server error), 2 usage or validation error
 //   (every field violation printed, one per line, `field: description`), 3 server unreachable.
 //
@@ -16,6 +16,14 @@
 #include "client/call_error.h"
 #include "client/connection.h"
 #include "fsdyn/v1/runs.pb.h"
+
+namespace fsdyn {
+class FieldViolations;
+}
+namespace fsdyn::results {
+struct RunData;
+struct Curve;
+}  // namespace fsdyn::results
 
 namespace fsdyn::client {
 
@@ -54,5 +62,22 @@ void add_watch_command(CLI::App& app, const Globals& g, int& exit_code);
 void add_history_command(CLI::App& app, const Globals& g, int& exit_code);
 void add_examples_command(CLI::App& app, const Globals& g, int& exit_code);
 void add_rig_command(CLI::App& app, const Globals& g, int& exit_code);
+
+// Results commands (issue 9, docs/results.md): plot, compare, export (cmd_plot.cc, cmd_compare.cc,
+// cmd_export.cc), and what they share (defined in cmd_plot.cc).
+void add_plot_command(CLI::App& app, const Globals& g, int& exit_code);
+void add_compare_command(CLI::App& app, const Globals& g, int& exit_code);
+void add_export_command(CLI::App& app, const Globals& g, int& exit_code);
+// GetRun, then ReadTimeHistory of all its channels without decimation.
+CallError fetch_run_data(Connection& conn, const std::string& id, fsdyn::results::RunData* out);
+// The results library's violations under the CLI's flag names (run problems under "ID").
+std::vector<FieldViolation> to_client(const fsdyn::FieldViolations& v);
+// --reference FILE.csv and the curve selection flags.
+struct ReferenceArgs {
+  std::string file, x, y, where;
+};
+void add_reference_options(CLI::App* cmd, ReferenceArgs& a);
+// Reads and selects the reference curve into *curve; false (and violations) when it cannot.
+bool read_reference(const ReferenceArgs& a, std::vector<FieldViolation>& violations, fsdyn::results::Curve* curve);
 
 }  // namespace fsdyn::client

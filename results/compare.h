@@ -6,16 +6,20 @@
 // (it reaches each value s earlier). Reported: RMS sqrt(mean e_i^2), max |e_i|, the mean error (bias) and the
 // standard deviation sqrt(RMS^2 - bias^2) at s = 0, then the best-fit shift s* and the same figures at s*.
 //
-// The best-fit shift minimises the RMS of the error with its mean removed (the standard deviation): a fit
-// of shift and offset together, min over (s, c) of mean (e_i(s) - c)^2, whose c is the bias. Minimising the
-// plain RMS instead (fit_offset = false) is biased whenever the two curves also differ by an offset c: its
-// derivative at the true shift s0 is -2 c mean m'(t_i - s0) / (2 RMS), not zero, so it trades offset against
-// shift (docs/results.md, decision 2; tested). Only points whose t_i - s lies inside the model's time span
-// count (their number is reported); a shift is admissible when at least half of the reference points count.
+// The best-fit shift minimises the RMS over shifts (the default: a time shift only, how dam-break fronts are
+// compared with Martin and Moyce, ../shared/validation/README.md). With fit_offset it minimises the RMS of
+// the error with its mean removed (the deviation): a joint fit of shift and offset, min over (s, c) of
+// mean (e_i(s) - c)^2, whose c is the bias. The plain RMS is biased when the curves also differ by an offset
+// c: its derivative at the true shift s0 is -2 c mean m'(t_i - s0) / (2 RMS), zero only when the mean slope
+// over the points is; the joint fit is exact then, but ill-conditioned where the curve is nearly straight
+// over the reference span (m(t - s) + c ~ m(t) - s m' + c: shift and offset trade). docs/results.md,
+// decision 1; both tested. Only points whose t_i - s lies inside the model's time span count (their number
+// is reported); a shift is admissible when at least half of the reference points count.
 //
 // s* is found by scanning 2001 shifts evenly over [-max_shift, max_shift], then golden-section refinement
 // inside the best scan interval (to 1e-9 of max_shift). A reference r(t) = m(t - s0) + c gives s* = s0 (to
-// the refinement tolerance plus the interpolation error of m) and, at s*, bias -c, RMS |c|, deviation ~0.
+// the refinement tolerance plus the interpolation error of m) and, at s*, bias -c, RMS |c|, deviation ~0 with
+// fit_offset, or with the plain RMS when the points span whole periods of a periodic m (zero mean slope).
 //
 // Thread safety: pure functions.
 #pragma once
@@ -46,7 +50,7 @@ struct CompareOptions {
   // Largest shift tried; 0: a quarter of the overlap of the model's and the reference's time spans;
   // negative: no shift (s* = 0).
   double max_shift = 0;
-  bool fit_offset = true;  // minimise the deviation (true) or the plain RMS (false)
+  bool fit_offset = false;  // minimise the plain RMS (false) or the deviation (true)
 };
 
 // Errors of the model (mt, mv; mt ascending) at the reference (rt, rv) for shift s.

@@ -132,6 +132,8 @@ struct LegendBox {
   double x = 0, y = 0, w = 0, h = 0;
 };
 
+// The legend goes into the corner of the plot (top right, top left, bottom right, bottom left: the first of
+// the least covered) where it hides the fewest samples.
 LegendBox legend_box(cairo_t* cr, const Figure& f, const PlotFrame& p) {
   int n = 0;
   double w = 0;
@@ -142,9 +144,31 @@ LegendBox legend_box(cairo_t* cr, const Figure& f, const PlotFrame& p) {
   if (n == 0) return b;
   b.w = kLegendPad * 3 + kSwatch + w;
   b.h = kLegendPad * 2 + n * kLegendRow - 4;
-  b.x = p.right - 8 - b.w;
-  b.y = p.top + 8;
+  const double xs[2] = {p.right - 8 - b.w, p.left + 8}, ys[2] = {p.top + 8, p.bottom - 8 - b.h};
+  long best = -1;
+  for (int corner = 0; corner < 4; ++corner) {
+    const double x = xs[corner % 2], y = ys[corner / 2];
+    long covered = 0;
+    for (const Layer& l : f.layers)
+      for (std::size_t k = 0; k < l.x.size() && k < l.y.size(); ++k) {
+        const double cx = p.px(l.x[k]), cy = p.py(l.y[k]);
+        covered += cx >= x - 4 && cx <= x + b.w + 4 && cy >= y - 4 && cy <= y + b.h + 4;
+      }
+    if (best < 0 || covered < best) best = covered, b.x = x, b.y = y;
+    if (covered == 0) break;
+  }
   return b;
+}
+
+// Draws `s` centred at (x, y) in at most `max_width`: the font shrinks to 10, then the text is cut with "...".
+void fitted_text(cairo_t* cr, std::string s, double x, double y, double size, double max_width) {
+  cairo_set_font_size(cr, size);
+  while (size > 10 && text_width(cr, s) > max_width) cairo_set_font_size(cr, size -= 0.5);
+  if (text_width(cr, s) > max_width) {
+    while (s.size() > 4 && text_width(cr, s + "...") > max_width) s.pop_back();
+    s += "...";
+  }
+  text(cr, s, x, y, 0.5, 0.5);
 }
 
 void draw_legend(cairo_t* cr, const Figure& f, const PlotFrame& p) {
@@ -170,6 +194,7 @@ void draw_legend(cairo_t* cr, const Figure& f, const PlotFrame& p) {
     }
     if (l.mark != Mark::kLine) {
       cairo_set_line_width(cr, l.line_width);
+      cairo_new_sub_path(cr);
       cairo_arc(cr, x0 + kSwatch / 2, y, l.marker_radius, 0, 2 * M_PI);
       cairo_stroke(cr);
     }
@@ -227,7 +252,7 @@ void draw(cairo_t* cr, const Figure& f) {
   if (!f.x_label.empty()) text(cr, f.x_label, 0.5 * (p.left + p.right), p.bottom + 40, 0.5, 0.5);
   if (!f.y_label.empty())
     text(cr, f.y_label, std::max(10.0, p.left - 16 - label_w), 0.5 * (p.top + p.bottom), 0.5, 0.5, -M_PI / 2);
-  if (!f.title.empty()) text(cr, f.title, 0.5 * (p.left + p.right), p.top / 2, 0.5, 0.5);
+  if (!f.title.empty()) fitted_text(cr, f.title, 0.5 * f.width, p.top / 2, kTitleFont, f.width - 16.0);
   if (f.heat_map) draw_colour_bar(cr, f, p, *f.heat_map);
   draw_legend(cr, f, p);
 }

@@ -21,6 +21,10 @@ target_include_directories(fsdyn_server_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsdyn_server_core PUBLIC fsdyn_jobs fsdyn_storage fsdyn_examples fsdyn_proto
   PkgConfig::HTTPLIB gRPC::grpc++ gRPC::grpc++_reflection nlohmann_json::nlohmann_json Threads::Threads)
 
+# Plots and exports over HTTP (issue 9): server/http_results_routes.cc on results/ (fsdyn_results).
+target_sources(fsdyn_server_core PRIVATE http_results_routes.cc)
+target_link_libraries(fsdyn_server_core PUBLIC fsdyn_results)
+
 add_executable(fsdynd main.cc)
 target_link_libraries(fsdynd PRIVATE fsdyn_server_core CLI11::CLI11)
 install(TARGETS fsdynd RUNTIME DESTINATION bin)

@@ -7,6 +7,7 @@
 #include <google/protobuf/util/json_util.h>
 #include <httplib.h>
 
+#include "server/http_results_routes.h"
 #include "server/openapi_document.h"
 
 namespace fsdyn::server {
@@ -334,6 +335,7 @@ void HttpGateway::install_routes() {
       send(res, h);
     }
   });
+  install_results_routes(s, service_);  // plots and exports (issue 9, server/http_results_routes.h)
   s.Get("/v1/examples", [this](const httplib::Request&, httplib::Response& res) {
     send(res, service_.list_examples(fsdyn::v1::ListExamplesRequest{}));
   });

@@ -26,3 +26,11 @@ if(TARGET fsdyn_jobs AND "slosh" IN_LIST FSDYN_SOLVERS)
     FSDYN_RESULTS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(results_validation_tests PROPERTIES LABELS validation)
 endif()
+
+# The HTTP plot and export routes on an in-process gateway (server/http_results_routes.cc).
+if(TARGET fsdyn_server_core)
+  add_executable(results_http_tests http_routes_test.cc)
+  target_link_libraries(results_http_tests PRIVATE fsdyn_results fsdyn_server_core PkgConfig::RESULTS_TEST_CAIRO
+    PkgConfig::RESULTS_TEST_HDF5 GTest::gtest_main)
+  gtest_discover_tests(results_http_tests PROPERTIES LABELS unit)
+endif()

@@ -28,6 +28,7 @@ void expect_recovers(double s0, double c) {
   FieldViolations v;
   CompareOptions o;
   o.max_shift = 1.0;
+  o.fit_offset = true;
   const auto r = compare(m.t, m.v, rt, rv, o, v);
   ASSERT_TRUE(r) << v.list().front().description;
   // Linear interpolation of m at dt = 0.01 errs by at most dt^2 / 8 max|m''| = 5e-5: that bounds the
@@ -42,13 +43,32 @@ void expect_recovers(double s0, double c) {
   EXPECT_GT(r->unshifted.deviation, 100 * r->shifted.deviation);
 }
 
+// Joint fit of shift and offset (fit_offset): any curve.
 TEST(Compare, RecoversAKnownShiftAndOffset) {
   expect_recovers(0.37, 0.05);
   expect_recovers(-0.21, -0.02);
   expect_recovers(0.0123, 0.0);
 }
 
-// Decision 2 of docs/results.md: minimising the plain RMS with an offset present misses the shift.
+// The default (plain RMS, time shift only) recovers shift and offset when the reference points span whole
+// periods of a periodic curve (zero mean slope): r = sin 2(t - s0) + c at 64 points over 4 periods.
+TEST(Compare, PlainRmsRecoversShiftAndOffsetOverWholePeriods) {
+  std::vector<double> mt, mv, rt, rv;
+  for (int k = 0; k <= 1500; ++k) mt.push_back(0.01 * k), mv.push_back(std::sin(2 * mt.back()));
+  const double s0 = 0.23, c = 0.04, pi = std::acos(-1.0);
+  for (int k = 0; k < 64; ++k) rt.push_back(2 + k * pi / 16), rv.push_back(std::sin(2 * (rt.back() - s0)) + c);
+  FieldViolations v;
+  CompareOptions o;
+  o.max_shift = 1.0;
+  const auto r = compare(mt, mv, rt, rv, o, v);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->shift, s0, 2e-4);
+  EXPECT_NEAR(r->shifted.bias, -c, 1e-4);
+  EXPECT_NEAR(r->shifted.rms, c, 1e-4);
+}
+
+// Decision 1 of docs/results.md: minimising the plain RMS with an offset present and a mean slope misses
+// the shift (which is why fit_offset exists).
 TEST(Compare, PlainRmsFitIsBiasedByAnOffset) {
   const Sampled m = sample(0, 5, 0.01);
   std::vector<double> rt, rv;

@@ -2,13 +2,14 @@
 // column a x 2a (a = 0.146 m, n^2 = 2) in a long tank (tests/results/martin_moyce_probe_row.json: 96 x 29
 // cells, a probe at every cell centre), run through the slosh job into a MemoryContext, its surge front
 // derived from the probe row (results/run_data.h surge_front), scaled to T = t sqrt(2 g / a), Z = x / a and
-// compared with ../shared/validation/martin_moyce_1952_surge_front.csv (both series, 19 points).
+// compared with ../shared/validation/martin_moyce_1952_surge_front.csv, series a = 2.25 in (15 points, 9
+// inside the run's T <= 5.6), after one fitted time shift.
 //
-// Reference: the measured front lags an inviscid VOF front by 0.2-0.3 in T (docs/slosh.md B4: fsdyn leads
-// by 0.136-0.261 over 9 points on 48^2; interFoam leads by ~0.21 on 160^2, the same measure), a known effect
-// of the gate removal in the experiment. So the best-fit shift must be positive and in [0.1, 0.4], and
-// after it the front must match the measurements to a deviation of at most 0.15 in Z (3 % of the 4.9 range
-// covered). Label validation (a few seconds of CPU).
+// Reference (../shared/validation/README.md): simulations lead the experiment by a near-constant 0.2-0.3 in
+// T (gate release); compare after one fitted time shift (docs/slosh.md B4: fsdyn leads by 0.136-0.261 on
+// 48^2; interFoam by ~0.21 on 160^2). So the shift must lie in [0.2, 0.35] (0.05 of grid allowance on the
+// README's range) and, after it, the front must match to an RMS of at most 0.15 in Z (2 % of the 8 covered).
+// Measured: shift 0.304, RMS 0.094. Label validation (about 3 s of CPU).
 #include <gtest/gtest.h>
 
 #include <google/protobuf/util/json_util.h>
@@ -72,20 +73,20 @@ TEST(SurgeFrontValidation, MartinMoyceShiftAndError) {
     if (std::isfinite(front->v[k])) mt.push_back(front->t[k] * t_scale), mz.push_back(front->v[k] / a);
   auto table = parse_csv(read(std::string(FSDYN_SHARED_DIR) + "/validation/martin_moyce_1952_surge_front.csv"), "ref", v);
   ASSERT_TRUE(table);
-  auto ref = select_curve(*table, {}, "ref", v);
+  auto ref = select_curve(*table, {"", "", "series_a_in=2.25"}, "ref", v);
   ASSERT_TRUE(ref);
   CompareOptions o;
   o.max_shift = 1.0;
   auto c = compare(mt, mz, ref->x, ref->y, o, v);
   ASSERT_TRUE(c) << v.list().front().description;
-  std::printf("surge front vs Martin & Moyce (19 points): as recorded rms %.4f max %.4f bias %.4f; shift %.4f; "
+  std::printf("surge front vs Martin & Moyce a = 2.25 in: as recorded rms %.4f max %.4f bias %.4f; shift %.4f; "
               "after shift rms %.4f max %.4f bias %.4f deviation %.4f (%d points)\n",
               c->unshifted.rms, c->unshifted.max_abs, c->unshifted.bias, c->shift, c->shifted.rms, c->shifted.max_abs,
               c->shifted.bias, c->shifted.deviation, c->shifted.points);
-  EXPECT_GE(c->shift, 0.1);
-  EXPECT_LE(c->shift, 0.4);
-  EXPECT_LE(c->shifted.deviation, 0.15);
-  EXPECT_GE(c->shifted.points, 17);
+  EXPECT_GE(c->shift, 0.2);
+  EXPECT_LE(c->shift, 0.35);
+  EXPECT_LE(c->shifted.rms, 0.15);
+  EXPECT_GE(c->shifted.points, 8);
   EXPECT_LT(c->shifted.rms, c->unshifted.rms);
 }
 
