@@ -42,10 +42,15 @@ TEST(Sloshing, FirstModePeriod) {
   ASSERT_GE(crossings.size(), 4u);
   const double period = 2 * (crossings.back() - crossings.front()) / double(crossings.size() - 1);
   const double T1 = 2 * M_PI / testing::tank_omega(1, 1, 0.5);
+  // The same theory with the run's air layer (998 / 1.2 kg/m^3, 0.25 m under the lid): 0.144 % longer.
+  const double T1_air = 2 * M_PI / testing::tank_omega(1, 1, 0.5, 9.81, testing::GasLayer{998, 1.2, 0.25});
   EXPECT_NEAR(T1, 1.1818, 1e-4);
+  EXPECT_NEAR(T1_air, 1.18352, 1e-5);
   EXPECT_NEAR(period, T1, 0.01 * T1);
+  EXPECT_NEAR(period, T1_air, 0.01 * T1_air);
   RecordProperty("period", std::to_string(period));
-  std::printf("A8: period %.5f s, linear theory %.5f s (%+.2f %%)\n", period, T1, 100 * (period / T1 - 1));
+  std::printf("A8: period %.5f s, linear theory %.5f s (%+.2f %%), with the air layer %.5f s (%+.2f %%)\n", period, T1,
+              100 * (period / T1 - 1), T1_air, 100 * (period / T1_air - 1));
   EXPECT_LT(std::abs(s.diagnostics().volume_error), 1e-8);
 }
 
