@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <vector>
 #include <stdexcept>
 
 #include "results/colour_map.h"
@@ -49,15 +51,63 @@ void text(cairo_t* cr, const std::string& s, double x, double y, double ax, doub
   cairo_restore(cr);
 }
 
+// Canvas points of a polyline, NaN = pen up. A series with x non-decreasing and many more points than half
+// canvas units across the plot is reduced per half-unit column to its first, minimum, maximum and last point
+// (M4 aggregation, Jugel et al., VLDB 2014): the drawn line is the same at this resolution, and cairo does not
+// stroke a million segments (issue 9 "Speed"; bench/results).
+std::vector<Point> canvas_points(const PlotFrame& p, const Layer& l) {
+  const std::size_t n = std::min(l.x.size(), l.y.size());
+  std::vector<Point> out;
+  const double columns = 2 * (p.right - p.left);
+  bool monotone = n > 4 * columns;
+  for (std::size_t k = 1; k < n && monotone; ++k) monotone = !(l.x[k] < l.x[k - 1]);
+  if (!monotone) {
+    out.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) out.push_back({p.px(l.x[k]), p.py(l.y[k])});
+    return out;
+  }
+  long column = std::numeric_limits<long>::min();
+  Point first{}, lo{}, hi{}, last{};
+  std::size_t lo_k = 0, hi_k = 0;
+  bool open = false;
+  auto flush = [&] {
+    if (!open) return;
+    out.push_back(first);
+    if (lo_k <= hi_k) out.push_back(lo), out.push_back(hi);
+    else out.push_back(hi), out.push_back(lo);
+    out.push_back(last);
+    open = false;
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(l.x[k]) || !std::isfinite(l.y[k])) {
+      flush();
+      out.push_back({NAN, NAN});
+      continue;
+    }
+    const Point q{p.px(l.x[k]), p.py(l.y[k])};
+    const long c = static_cast<long>(std::floor(2 * (q.x - p.left)));
+    if (!open || c != column) {
+      flush();
+      column = c, first = lo = hi = last = q, lo_k = hi_k = k, open = true;
+      continue;
+    }
+    last = q;
+    if (q.y > lo.y) lo = q, lo_k = k;  // canvas y grows downwards: "lo" is the smallest value
+    if (q.y < hi.y) hi = q, hi_k = k;
+  }
+  flush();
+  return out;
+}
+
 void draw_polyline(cairo_t* cr, const PlotFrame& p, const Layer& l) {
   bool pen = false;
-  for (std::size_t k = 0; k < l.x.size() && k < l.y.size(); ++k) {
-    if (!std::isfinite(l.x[k]) || !std::isfinite(l.y[k])) {
+  for (const Point& q : canvas_points(p, l)) {
+    if (!std::isfinite(q.x) || !std::isfinite(q.y)) {
       pen = false;
       continue;
     }
-    if (pen) cairo_line_to(cr, p.px(l.x[k]), p.py(l.y[k]));
-    else cairo_move_to(cr, p.px(l.x[k]), p.py(l.y[k]));
+    if (pen) cairo_line_to(cr, q.x, q.y);
+    else cairo_move_to(cr, q.x, q.y);
     pen = true;
   }
   cairo_stroke(cr);

@@ -122,6 +122,27 @@ TEST(LinePlot, VectorFormatsHaveTheRequestedPageSize) {
   EXPECT_FALSE(image_format_of("plot.gif"));
 }
 
+// 400,000 samples of sin(2 pi 200 t) on [0, 1] (80 periods per 100 px): drawn through the per-column
+// first/min/max/last reduction, every column still reaches both peaks.
+TEST(LinePlot, DenseSeriesKeepsItsPeaks) {
+  std::vector<double> t, y;
+  for (int k = 0; k < 400000; ++k) t.push_back(k / 399999.0), y.push_back(std::sin(2 * M_PI * 200 * t.back()));
+  LinePlotOptions o;
+  o.channels = {"y"};
+  FieldViolations v;
+  auto f = line_plot({synthetic_run("d", "rig", t, {{"y", "1", y}})}, o, v);
+  ASSERT_TRUE(f);
+  const PlotFrame p = layout(*f);
+  PngProbe png(render(*f, ImageFormat::kPng));
+  ASSERT_TRUE(png.ok());
+  const Rgb c = f->layers[0].colour;
+  for (double x : {0.1, 0.33, 0.5, 0.77}) {
+    EXPECT_LT(png.nearest(p.px(x), p.py(0.9), c), 0.1) << x;
+    EXPECT_LT(png.nearest(p.px(x), p.py(-0.9), c), 0.1) << x;
+    EXPECT_LT(png.nearest(p.px(x), p.py(0.0), c), 0.1) << x;
+  }
+}
+
 TEST(LinePlot, BadInputNamesEveryField) {
   LinePlotOptions o;
   o.channels = {"nope", "theta1"};
