@@ -43,21 +43,29 @@ std::optional<Figure> sweep_map(const RunData& r, const SweepMapOptions& o, Fiel
   f.width = o.width;
   f.height = o.height;
   f.title = o.title.empty() ? "stability map, run " + r.label() : o.title;
-  auto edges = [](const fsdyn::v1::RigSweepAxis& a, int n, double* lo, double* hi) {
-    const double h = n > 1 ? (a.to() - a.from()) / (n - 1) : std::max(std::abs(a.from()) * 0.1, 1e-9);
-    *lo = a.from() - h / 2;
-    *hi = a.to() + h / 2;
-    if (n == 1) *hi = a.from() + h / 2;
+  // Cell edges half a step outside the first and last points, from the stored (SI) parameter values: the
+  // spec's from/to may be in the case's own units (a RigSpec in ft and slug), the stored values never are.
+  const ChannelData* p1 = r.find("param1");
+  const ChannelData* p2 = axes.size() == 2 ? r.find("param2") : nullptr;
+  if (!p1 || (axes.size() == 2 && !p2)) {
+    v.add("history", "the sweep has no param1/param2 channels");
+    return std::nullopt;
+  }
+  auto edges = [](double first, double last, int n, double* lo, double* hi) {
+    const double h = n > 1 ? (last - first) / (n - 1) : std::max(std::abs(first) * 0.1, 1e-9);
+    *lo = first - h / 2;
+    *hi = last + h / 2;
   };
+  const auto& a1 = p1->v;
+  const double x_first = a1.front(), x_last = a1[static_cast<std::size_t>(n1 - 1) * n2];
   f.x_label = axis_title(axes[0].parameter(), sweep_parameter_unit(axes[0].parameter()));
   if (axes.size() == 1) {
     // One axis: the curve max_real_part(param1), the zero line, and the boundary as vertical lines.
-    const ChannelData* p1 = r.find("param1");
-    Layer curve{"max_real_part", p1 ? p1->v : std::vector<double>{}, mrp->v, palette(0), Mark::kLineAndMarkers};
+    Layer curve{"max_real_part", p1->v, mrp->v, palette(0), Mark::kLineAndMarkers};
     curve.marker_radius = 2.5;
     HeatMap strip;
     strip.nx = n1, strip.ny = 1;
-    edges(axes[0], n1, &strip.x0, &strip.x1);
+    edges(x_first, x_last, n1, &strip.x0, &strip.x1);
     double lo = *std::min_element(mrp->v.begin(), mrp->v.end()), hi = *std::max_element(mrp->v.begin(), mrp->v.end());
     if (!(hi > lo)) hi = lo + 1;
     strip.y0 = lo, strip.y1 = hi;
@@ -74,8 +82,8 @@ std::optional<Figure> sweep_map(const RunData& r, const SweepMapOptions& o, Fiel
   }
   HeatMap h;
   h.nx = n1, h.ny = n2;
-  edges(axes[0], n1, &h.x0, &h.x1);
-  edges(axes[1], n2, &h.y0, &h.y1);
+  edges(x_first, x_last, n1, &h.x0, &h.x1);
+  edges(p2->v.front(), p2->v[static_cast<std::size_t>(n2 - 1)], n2, &h.y0, &h.y1);
   h.values.resize(static_cast<std::size_t>(n1) * n2);
   HeatMap classes = h;
   double lo = INFINITY, hi = -INFINITY;

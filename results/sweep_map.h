@@ -5,7 +5,8 @@
 // Data layout (solvers/rig/sweep.cc, docs/rig.md): one row per point, t = point index, the second axis
 // varying fastest; channels param1[, param2], max_real_part (1/s), verdict. Points with verdict -1 (invalid
 // rig) are drawn grey and count as not unstable. Axis titles are the spec's parameter paths with their SI
-// units (the sweep stores its parameters with unit "1"; the unit table is sweep_parameter_unit()).
+// units (the sweep stores its parameters in SI with unit "1"; the unit table is sweep_parameter_unit()). The
+// grid comes from the stored parameter values, not the spec's from/to, which may be in the case's units.
 //
 // Thread safety: pure functions.
 #pragma once

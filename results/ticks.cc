@@ -28,8 +28,9 @@ AxisTicks nice_ticks(double min, double max, int target) {
   const double range = nice_number(max - min, false);
   AxisTicks t;
   t.step = nice_number(range / target, true);
-  t.lo = std::floor(min / t.step) * t.step;
-  t.hi = std::ceil(max / t.step) * t.step;
+  // Data within 1e-6 of a step beyond a tick (round-off such as -1e-17) do not open a further interval.
+  t.lo = std::floor(min / t.step + 1e-6) * t.step;
+  t.hi = std::ceil(max / t.step - 1e-6) * t.step;
   const int n = static_cast<int>(std::lround((t.hi - t.lo) / t.step));
   for (int i = 0; i <= n; ++i) {
     double v = t.lo + i * t.step;

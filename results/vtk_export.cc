@@ -138,12 +138,16 @@ std::optional<VtkExport> write_vtk(const RunData& r, const std::string& dir, con
     std::vector<double> m, vd;
     for (int j = 0; j < n2; ++j)
       for (int i = 0; i < n1; ++i) m.push_back(mrp->v[i * n2 + j]), vd.push_back(verdict->v[i * n2 + j]);
-    auto step = [](const fsdyn::v1::RigSweepAxis& a) { return a.count() > 1 ? (a.to() - a.from()) / (a.count() - 1) : 1.0; };
+    // Origin and spacing from the stored (SI) parameter values; the spec's from/to may be in the case's units.
+    const ChannelData* p1 = r.find("param1");
+    const ChannelData* p2 = r.find("param2");
+    const double x0 = p1 ? p1->v.front() : 0, y0 = p2 ? p2->v.front() : 0;
+    const double dx = p1 && n1 > 1 ? (p1->v[static_cast<std::size_t>(n1 - 1) * n2] - x0) / (n1 - 1) : 1.0;
+    const double dy = p2 && n2 > 1 ? (p2->v[static_cast<std::size_t>(n2 - 1)] - y0) / (n2 - 1) : 1.0;
     const std::string s = "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
                           "<ImageData WholeExtent=\"0 " + std::to_string(n1 - 1) + " 0 " + std::to_string(n2 - 1) +
-                          " 0 0\" Origin=\"" + format_exact(axes[0].from()) + " " +
-                          format_exact(axes.size() > 1 ? axes[1].from() : 0.0) + " 0\" Spacing=\"" + format_exact(step(axes[0])) +
-                          " " + format_exact(axes.size() > 1 ? step(axes[1]) : 1.0) + " 1\">\n<Piece Extent=\"0 " +
+                          " 0 0\" Origin=\"" + format_exact(x0) + " " + format_exact(y0) + " 0\" Spacing=\"" +
+                          format_exact(dx) + " " + format_exact(dy) + " 1\">\n<Piece Extent=\"0 " +
                           std::to_string(n1 - 1) + " 0 " + std::to_string(n2 - 1) + " 0 0\">\n<PointData Scalars=\"max_real_part\">\n" +
                           data_array("max_real_part", 1, m) + data_array("verdict", 1, vd) +
                           "</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";

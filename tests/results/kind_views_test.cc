@@ -28,7 +28,8 @@ using testing::synthetic_run;
 RunData sweep_run() {
   fsdyn::v1::RunSpec spec;
   auto* a = spec.mutable_sweep()->add_axes();
-  a->set_parameter("spin.rate"), a->set_from(1), a->set_to(5), a->set_count(5);
+  // from/to as a case in other units might give them (x 3.28084): the map must use the stored SI values.
+  a->set_parameter("spin.rate"), a->set_from(3.28084), a->set_to(16.4042), a->set_count(5);
   auto* b = spec.mutable_sweep()->add_axes();
   b->set_parameter("pendulum.length"), b->set_from(0.1), b->set_to(0.4), b->set_count(4);
   std::vector<double> t, p1, p2, mrp, verdict;

@@ -19,6 +19,10 @@ TEST(Ticks, HeckbertLooseLabelling) {
   EXPECT_DOUBLE_EQ(t.lo, -5);
   EXPECT_DOUBLE_EQ(t.hi, 10);
   EXPECT_EQ(t.values[1], 0.0);  // exactly zero, printed "0"
+  // Round-off below a tick does not add an interval: [-1e-17, 1.97] -> 0 ... 2.
+  t = nice_ticks(-1e-17, 1.97, 5);
+  EXPECT_DOUBLE_EQ(t.lo, 0);
+  EXPECT_DOUBLE_EQ(t.hi, 2);
   // A single value is widened, not a division by zero.
   t = nice_ticks(3, 3, 5);
   EXPECT_LT(t.lo, 3);
