@@ -230,5 +230,55 @@ TEST(VtkExport, SwimBeamShapesReadBackByAnXmlParser) {
   std::filesystem::remove_all(dir);
 }
 
+// A 2 x 3 sweep (second axis fastest in the store) as ImageData: x fastest in VTK, origin and spacing from
+// the stored parameters; read back by xml.etree.
+TEST(VtkExport, SweepMapAsImageData) {
+  if (std::string(FSDYN_PYTHON).empty()) GTEST_SKIP() << "python3 not found";
+  fsdyn::v1::RunSpec spec;
+  for (int n : {2, 3}) {
+    auto* a = spec.mutable_sweep()->add_axes();
+    a->set_parameter(n == 2 ? "spin.rate" : "pendulum.length"), a->set_from(-99), a->set_to(99), a->set_count(n);
+  }
+  std::vector<double> t, p1, p2, mrp, verdict;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 3; ++j)
+      t.push_back(double(t.size())), p1.push_back(1.5 + i), p2.push_back(0.1 * (j + 1)), mrp.push_back(i / 3.0 + j),
+          verdict.push_back(j == 2 ? 2 : 1);
+  const RunData r = synthetic_run("s", "sweep", t,
+                                  {{"param1", "1", p1}, {"param2", "1", p2}, {"max_real_part", "1/s", mrp}, {"verdict", "1", verdict}},
+                                  spec);
+  const auto dir = temp_dir("vti");
+  FieldViolations v;
+  auto out = write_vtk(r, dir.string(), "map", 1, v);
+  ASSERT_TRUE(out) << v.list().front().description;
+  const std::string text = run_command(std::string(FSDYN_PYTHON) +
+                                       " -c \"import sys, xml.etree.ElementTree as ET\n"
+                                       "r = ET.parse(sys.argv[1]).getroot().find('ImageData')\n"
+                                       "print(r.get('Origin')); print(r.get('Spacing'))\n"
+                                       "for a in r.iter('DataArray'): print(a.get('Name'), ' '.join(repr(float(x)) for x in a.text.split()))\" " +
+                                       out->files.at(0));
+  std::istringstream in(text);
+  std::string origin, spacing, line;
+  std::getline(in, origin);
+  std::getline(in, spacing);
+  EXPECT_EQ(origin, "1.5 0.10000000000000001 0");
+  double sx = 0, sy = 0;
+  ASSERT_EQ(std::sscanf(spacing.c_str(), "%lf %lf", &sx, &sy), 2);
+  EXPECT_EQ(sx, 1.0);
+  EXPECT_NEAR(sy, 0.1, 1e-15);
+  std::getline(in, line);
+  std::istringstream ls(line);
+  std::string name;
+  ls >> name;
+  EXPECT_EQ(name, "max_real_part");
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 2; ++i) {
+      std::string tok;
+      ls >> tok;
+      EXPECT_EQ(std::strtod(tok.c_str(), nullptr), mrp[i * 3 + j]) << i << "," << j;  // exact, transposed
+    }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace fsdyn::results
