@@ -12,9 +12,10 @@
 // where wall times depend on the load (the benchmark prints the load average).
 //
 // Usage: slosh_dam_break_bench [N] [threads...] [--sigma=S] [--cfl=C] [--interfoam=run|recorded|skip]
-//                              [--separate]
+//                              [--interfoam-maxco=M] [--separate]
 //   --sigma: fsdyn's surface tension (default 0.07 N/m, the interFoam tutorial's); --cfl: fsdyn's Courant
-//   number (default 0.4); --separate: also runs fsdyn with sigma = 0 and with cfl / 2 (first-order time
+//   number (default 0.4); --interfoam-maxco: interFoam's maxCo = maxAlphaCo (default 1, the tutorial's; at
+//   0.5 its front matches fsdyn's within 0.05, docs/slosh.md; recorded file interfoam_dam_break_<N>_maxco<M>.txt); --separate: also runs fsdyn with sigma = 0 and with cfl / 2 (first-order time
 //   integration), and (with --interfoam=run) interFoam with a closed lid and with sigma = 0, and prints every
 //   front difference.
 #include <chrono>
@@ -131,12 +132,12 @@ Run read_interfoam(const std::string& path) {
   return r;
 }
 
-Run run_interfoam(int n, double t_end, const std::string& top, double sigma) {
-  const std::string tag = std::to_string(n) + "_" + top + "_" + std::to_string(sigma);
+Run run_interfoam(int n, double t_end, const std::string& top, double sigma, double maxco = 1) {
+  const std::string tag = std::to_string(n) + "_" + top + "_" + std::to_string(sigma) + "_" + std::to_string(maxco);
   const std::string out = "/tmp/fsdyn_interfoam_" + tag + ".txt";
   char cmd[1024];
-  std::snprintf(cmd, sizeof cmd, "sh -c '%s/interfoam_dam_break.sh %d %.9g /tmp/fsdyn_interfoam_case_%s %s %g' > %s",
-                FSDYN_BENCH_DIR, n, t_end, tag.c_str(), top.c_str(), sigma, out.c_str());
+  std::snprintf(cmd, sizeof cmd, "sh -c '%s/interfoam_dam_break.sh %d %.9g /tmp/fsdyn_interfoam_case_%s %s %g %g' > %s",
+                FSDYN_BENCH_DIR, n, t_end, tag.c_str(), top.c_str(), sigma, maxco, out.c_str());
   if (std::system(cmd) != 0) {
     std::printf("interFoam run failed (%s)\n", cmd);
     return Run{};
@@ -165,7 +166,7 @@ int main(int argc, char** argv) {
     execv("/proc/self/exe", argv);
   }
   int n = 160;
-  double sigma = 0.07, cfl = 0.4;
+  double sigma = 0.07, cfl = 0.4, maxco = 1;
   std::string interfoam = "run";
   bool separate = false, have_n = false;
   std::vector<int> threads;
@@ -174,6 +175,7 @@ int main(int argc, char** argv) {
     if (a.rfind("--sigma=", 0) == 0) sigma = std::atof(a.c_str() + 8);
     else if (a.rfind("--cfl=", 0) == 0) cfl = std::atof(a.c_str() + 6);
     else if (a.rfind("--interfoam=", 0) == 0) interfoam = a.substr(12);
+    else if (a.rfind("--interfoam-maxco=", 0) == 0) maxco = std::atof(a.c_str() + 18);
     else if (a == "--separate") separate = true;
     else if (!have_n) { n = std::atoi(a.c_str()); have_n = true; }
     else threads.push_back(std::atoi(a.c_str()));
@@ -198,11 +200,14 @@ int main(int argc, char** argv) {
 
   // interFoam on the same grid and end time: run, or the recorded run.
   const bool on_path = std::system("command -v interFoam > /dev/null 2>&1") == 0;
-  const std::string recorded = std::string(FSDYN_BENCH_DIR) + "/results/interfoam_dam_break_" + std::to_string(n) + ".txt";
+  char suffix[32] = "";
+  if (maxco != 1) std::snprintf(suffix, sizeof suffix, "_maxco%g", maxco);
+  const std::string recorded =
+      std::string(FSDYN_BENCH_DIR) + "/results/interfoam_dam_break_" + std::to_string(n) + suffix + ".txt";
   Run of;
   if (interfoam == "run" && on_path) {
-    of = run_interfoam(n, t_end, "open", 0.07);
-    std::printf("interFoam v1912 %dx%d (run now, tutorial settings: open top, sigma 0.07): ", n, n);
+    of = run_interfoam(n, t_end, "open", 0.07, maxco);
+    std::printf("interFoam v1912 %dx%d (run now, tutorial settings: open top, sigma 0.07, maxCo %g): ", n, n, maxco);
   } else if (interfoam != "skip") {
     of = read_interfoam(recorded);
     std::printf("interFoam v1912 %dx%d (recorded in bench/slosh/results/%s%s): ", n, n, recorded.substr(recorded.rfind('/') + 1).c_str(),

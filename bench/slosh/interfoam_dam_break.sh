@@ -2,13 +2,14 @@
 # Runs OpenFOAM interFoam v1912 (Debian `openfoam`) on the obstacle-free dam break of
 # ../shared/specs/openfoam-baseline.md 3.4: column a x 2a (a = 0.146 m) in a 4a x 4a box on N x N cells,
 # to END_TIME seconds, maxCo 1, output only at the end, front from per-step probes on the bottom row.
-# Usage: interfoam_dam_break.sh N END_TIME WORKDIR [TOP [SIGMA]]
+# Usage: interfoam_dam_break.sh N END_TIME WORKDIR [TOP [SIGMA [MAXCO]]]
 #   TOP: open (default: the tutorial's atmosphere patch, totalPressure) or wall (closed lid, no-slip, like
-#   fsdyn's box); SIGMA: surface tension, N/m (default 0.07, the tutorial's).
+#   fsdyn's box); SIGMA: surface tension, N/m (default 0.07, the tutorial's); MAXCO: maxCo and maxAlphaCo
+#   (default 1, the tutorial's).
 # Prints "step_count S", "wall_seconds W" and lines "front t T Z" (T = t sqrt(2g/a), Z = x/a).
 set -e
 set +u
-N=$1; END=$2; WORK=$3; TOP=${4:-open}; SIGMA=${5:-0.07}
+N=$1; END=$2; WORK=$3; TOP=${4:-open}; SIGMA=${5:-0.07}; MAXCO=${6:-1}
 TUT=$(find /usr/share/doc/openfoam-examples /usr/share/openfoam -path '*laminar/damBreak/damBreak' -type d 2>/dev/null | head -1)
 [ -n "$TUT" ] || { echo "no damBreak tutorial (apt-get install openfoam-examples)" >&2; exit 2; }
 set +e; . "$(dpkg -L openfoam | grep "etc/bashrc$")" > /dev/null 2>&1; set -e
@@ -39,6 +40,7 @@ functions { front { type probes; libs (sampling); writeControl timeStep; writeIn
   fields (alpha.water); probeLocations ( $PROBES ); } }
 EOD
 sed -i "s/^sigma .*/sigma            $SIGMA;/" constant/transportProperties
+sed -i "s/^maxCo .*/maxCo           $MAXCO;/; s/^maxAlphaCo .*/maxAlphaCo      $MAXCO;/" system/controlDict
 if [ "$TOP" = wall ]; then
   sed -i "s/atmosphere { type patch;/atmosphere { type wall;/" system/blockMeshDict
   perl -0pi -e 's/atmosphere\s*\{[^}]*\}/atmosphere { type noSlip; }/' 0/U
