@@ -58,7 +58,9 @@ std::optional<Comparison> compare(const std::vector<double>& mt, const std::vect
   const double overlap = std::min(mt.back(), r_hi) - std::max(mt.front(), r_lo);
   double max_shift = options.max_shift;
   if (max_shift == 0) max_shift = 0.25 * std::max(overlap, 0.0);
-  const int needed = static_cast<int>((rt.size() + 1) / 2);
+  // A shift must keep at least half of the points that lie inside the run at zero shift (and 2), so that it
+  // cannot lower the RMS by pushing points out of the run's span.
+  const int needed = std::max(2, (c.unshifted.points + 1) / 2);
   auto objective = [&](double s) {
     const ErrorFigures f = errors_at_shift(mt, mv, rt, rv, s);
     if (f.points < needed) return std::numeric_limits<double>::infinity();
@@ -82,7 +84,7 @@ std::optional<Comparison> compare(const std::vector<double>& mt, const std::vect
     if (f < best) best = f, best_s = s;
   }
   if (!std::isfinite(best)) {
-    v.add("reference", "fewer than half of its points overlap the model's time span at any shift");
+    v.add("reference", "no shift keeps 2 points (and half of those inside the model's time span) to compare");
     return std::nullopt;
   }
   // Golden-section search on [best_s - ds, best_s + ds] (the objective is unimodal there for smooth data).

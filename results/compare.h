@@ -14,7 +14,7 @@
 // over the points is; the joint fit is exact then, but ill-conditioned where the curve is nearly straight
 // over the reference span (m(t - s) + c ~ m(t) - s m' + c: shift and offset trade). docs/results.md,
 // decision 1; both tested. Only points whose t_i - s lies inside the model's time span count (their number
-// is reported); a shift is admissible when at least half of the reference points count.
+// is reported); a shift is admissible when it keeps at least 2 points and half of those inside at s = 0.
 //
 // s* is found by scanning 2001 shifts evenly over [-max_shift, max_shift], then golden-section refinement
 // inside the best scan interval (to 1e-9 of max_shift). A reference r(t) = m(t - s0) + c gives s* = s0 (to

@@ -34,13 +34,14 @@ std::optional<Figure> vof_slice(const VtiImage& img, const VofSliceOptions& o, F
   f.width = o.width;
   f.height = o.height;
   f.heat_map = h;
+  f.equal_aspect = true;  // a tank slice keeps its shape
   f.x_label = "x (m)";
   f.y_label = "y (m)";
   f.title = o.title.empty() ? o.array + (img.n[2] > 1 ? ", layer k = " + std::to_string(k) : "") : o.title;
   if (fraction) {
     Layer s = class_boundary(h, [](double a) { return a >= 0.5; });
     s.label = "free surface (alpha = 0.5)";
-    s.colour = {1, 1, 1};
+    s.colour = {0.9, 0.1, 0.1};
     s.line_width = 1.5;
     f.layers.push_back(std::move(s));
   }
