@@ -5,6 +5,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(RESULTS_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(RESULTS_TEST_HDF5 REQUIRED IMPORTED_TARGET hdf5)
 find_program(H5DUMP h5dump)
+if(NOT H5DUMP)
+  set(H5DUMP "")  # the h5dump test then skips, saying so
+endif()
 find_package(Python3 COMPONENTS Interpreter)
 
 add_executable(results_tests
