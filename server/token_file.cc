@@ -60,8 +60,11 @@ bool TokenTable::parse(std::string_view text, const std::string& source, std::ve
       ok = false;
     }
     const auto same = [&](const TokenEntry& e) { return e.token == f[0]; };
-    if (ok && (std::any_of(parsed.begin(), parsed.end(), same) || std::any_of(entries_.begin(), entries_.end(), same))) {
+    if (ok && std::any_of(parsed.begin(), parsed.end(), same)) {
       errors->push_back(where + "token: repeats an earlier line's token");
+      ok = false;
+    } else if (ok && std::any_of(entries_.begin(), entries_.end(), same)) {
+      errors->push_back(where + "token: is already given (--token, or an earlier file)");
       ok = false;
     }
     if (ok) parsed.push_back({f[0], f[1], f[2] == "admin"});

@@ -86,25 +86,23 @@ TEST(FaultTest, SigkillDuringHeavyIngestionLosesNoCommittedSampleAndLeavesNoRunS
   Harness h({"--token", kAdminToken}, 2);
   ASSERT_TRUE(h.start());
   FSDYN_REQUIRE_KIND(h, "rig", ex);
-  const fsdyn::v1::RunSpec spec = heavy(h, ex, 0.6, 1000);
+  // Three short runs finish (their samples are committed), then two long ones are killed mid-write.
   std::vector<std::string> ids;
-  for (int i = 0; i < 8; ++i) ids.push_back(create(h, spec));
-  // Kill once some runs have finished and others are mid-write.
   std::map<std::string, std::map<std::string, int64_t>> committed;
-  for (int i = 0; i < 600; ++i) {
-    int done = 0, running = 0;
-    for (const auto& id : ids) {
-      const RunMsg r = h.get(id);
-      done += r.state() == RunMsg::SUCCEEDED;
-      running += r.state() == RunMsg::RUNNING && r.last_seq() > 0;
-    }
-    if (done >= 2 && running >= 1) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const fsdyn::v1::RunSpec short_spec = heavy(h, ex, 0.3, 1000), long_spec = heavy(h, ex, 3.0, 1000);
+  for (int i = 0; i < 3; ++i) ids.push_back(create(h, short_spec));
+  for (const auto& id : ids) ASSERT_EQ(h.wait_terminal(id, 60).state(), RunMsg::SUCCEEDED);
+  for (const auto& id : ids) committed[id] = sample_counts(h, id);
+  const std::string l1 = create(h, long_spec), l2 = create(h, long_spec);
+  ids.push_back(l1);
+  ids.push_back(l2);
+  for (int i = 0; i < 1000; ++i) {
+    const RunMsg a = h.get(l1), b = h.get(l2);
+    if (a.state() == RunMsg::RUNNING && a.last_seq() > 0 && b.state() == RunMsg::RUNNING && b.last_seq() > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  for (const auto& id : ids)
-    if (h.get(id).state() == RunMsg::SUCCEEDED) committed[id] = sample_counts(h, id);
-  ASSERT_GE(committed.size(), 2u);
-  ASSERT_LT(committed.size(), ids.size()) << "every run finished before the kill: nothing was mid-write";
+  ASSERT_EQ(h.get(l1).state(), RunMsg::RUNNING) << "the long runs must be mid-write at the kill";
+  ASSERT_EQ(h.get(l2).state(), RunMsg::RUNNING);
   h.server().kill_hard();
 
   EXPECT_EQ(integrity_check(h.db_path()), "ok");
@@ -120,7 +118,7 @@ TEST(FaultTest, SigkillDuringHeavyIngestionLosesNoCommittedSampleAndLeavesNoRunS
     EXPECT_EQ(r.state(), RunMsg::SUCCEEDED) << id << ": " << r.error().message();
     requeued += r.attempt() > 1;
   }
-  EXPECT_GE(requeued, 1);  // at least the run that was mid-write ran again
+  EXPECT_EQ(requeued, 2);  // the two runs killed mid-write ran again, the finished ones did not
   EXPECT_EQ(integrity_check(h.db_path()), "ok");
 }
 
@@ -160,7 +158,7 @@ TEST(FaultTest, ClientsThatDisconnectMidStreamLeakNoStream) {
   Harness h({"--token", kAdminToken}, 1);
   ASSERT_TRUE(h.start());
   FSDYN_REQUIRE_KIND(h, "rig", ex);
-  const std::string id = create(h, h.long_spec(ex, 8.0));
+  const std::string id = create(h, h.long_spec(ex, 60.0));
   h.wait_state(id, RunMsg::RUNNING, 20);
   ASSERT_EQ(metric(h, "fsdyn_streams_open"), 0);
   fsdyn::v1::StreamRunResultsRequest sr;

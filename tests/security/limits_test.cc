@@ -54,10 +54,13 @@ void cancel(fsdyn::client::Connection& c, const std::string& id) {
   (void)c.runs().CancelRun(ctx.get(), r, &run);
 }
 
+constexpr const char* kHarnessToken = "harness-admin-token-0123456789";
+
 class LimitsTest : public ::testing::Test {
  protected:
   void start(std::vector<std::string> flags, int workers) {
-    flags.insert(flags.end(), {"--token-file", write_token_file(tokens_dir_.path()), "--token", kAdminToken});
+    // The harness's own connection uses --token: a second admin token, apart from the file's.
+    flags.insert(flags.end(), {"--token-file", write_token_file(tokens_dir_.path()), "--token", kHarnessToken});
     h_ = std::make_unique<Harness>(flags, workers);  // h_->conn() is the admin's
     ASSERT_TRUE(h_->start());
     alice_ = connect(h_->server(), kAliceToken);
@@ -71,12 +74,14 @@ class LimitsTest : public ::testing::Test {
 TEST_F(LimitsTest, RunningRunsPerUserWaitQueuedWithoutHoldingUpOthers) {
   start({"--max-running-per-user", "1"}, 3);
   FSDYN_REQUIRE_KIND(*h_, "rig", ex);
-  const fsdyn::v1::RunSpec slow = h_->long_spec(ex, 4.0);
+  const fsdyn::v1::RunSpec slow = h_->long_spec(ex, 10.0);
   const std::string a1 = create(*alice_, slow), a2 = create(*alice_, slow), b1 = create(*bob_, slow);
   ASSERT_EQ(h_->wait_state(a1, fsdyn::v1::Run::RUNNING, 20).state(), fsdyn::v1::Run::RUNNING);
   ASSERT_EQ(h_->wait_state(b1, fsdyn::v1::Run::RUNNING, 20).state(), fsdyn::v1::Run::RUNNING);
   // Three workers, a free one: alice's second run still waits, for her first.
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const fsdyn::v1::Run first = get(*alice_, a1);
+  ASSERT_EQ(first.state(), fsdyn::v1::Run::RUNNING) << "alice's first run ended too soon for the check";
   EXPECT_EQ(get(*alice_, a2).state(), fsdyn::v1::Run::QUEUED);
   cancel(*alice_, a1);
   EXPECT_EQ(h_->wait_state(a2, fsdyn::v1::Run::RUNNING, 20).state(), fsdyn::v1::Run::RUNNING);
@@ -88,7 +93,7 @@ TEST_F(LimitsTest, RunningRunsPerUserWaitQueuedWithoutHoldingUpOthers) {
 TEST_F(LimitsTest, StreamsPerClientAreLimitedOverGrpcAndHttp) {
   start({"--max-streams-per-client", "2"}, 1);
   FSDYN_REQUIRE_KIND(*h_, "rig", ex);
-  const std::string id = create(*alice_, h_->long_spec(ex, 6.0));
+  const std::string id = create(*alice_, h_->long_spec(ex, 10.0));
   ASSERT_FALSE(id.empty());
   fsdyn::v1::StreamRunResultsRequest sr;
   sr.set_id(id);
@@ -148,7 +153,7 @@ TEST_F(LimitsTest, OversizedRequestsAreRefusedNamingTheLimit) {
 TEST_F(LimitsTest, QueuedRunsPerUserOverGrpcCarryAQuotaFailure) {
   start({"--max-queued-per-user", "1", "--max-running-per-user", "1"}, 1);
   FSDYN_REQUIRE_KIND(*h_, "rig", ex);
-  const fsdyn::v1::RunSpec slow = h_->long_spec(ex, 4.0);
+  const fsdyn::v1::RunSpec slow = h_->long_spec(ex, 10.0);
   const std::string a1 = create(*alice_, slow);
   ASSERT_EQ(h_->wait_state(a1, fsdyn::v1::Run::RUNNING, 20).state(), fsdyn::v1::Run::RUNNING);
   const std::string a2 = create(*alice_, slow);  // queued: alice's one allowed

@@ -1,6 +1,10 @@
 #include "tests/security/secure_server.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
@@ -22,8 +26,21 @@ std::string write_token_file(const std::string& dir) {
 }
 
 namespace {
+// The openssl binary: run_command does not search PATH.
+std::string openssl_path() {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  for (size_t begin = 0; begin <= dirs.size();) {
+    const size_t end = std::min(dirs.find(':', begin), dirs.size());
+    const std::string candidate = dirs.substr(begin, end - begin) + "/openssl";
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    begin = end + 1;
+  }
+  return "/usr/bin/openssl";
+}
+
 bool openssl(const std::vector<std::string>& args, const std::string& dir, std::string* error) {
-  std::vector<std::string> argv{"openssl"};
+  std::vector<std::string> argv{openssl_path()};
   argv.insert(argv.end(), args.begin(), args.end());
   auto r = fsdyn::integration::run_command(argv, {{"OPENSSL_CONF", "/dev/null"}, {"RANDFILE", dir + "/.rnd"}},
                                            std::chrono::milliseconds(60000));
