@@ -15,15 +15,16 @@
 //                              [--interfoam-maxco=M] [--separate]
 //   --sigma: fsdyn's surface tension (default 0.07 N/m, the interFoam tutorial's); --cfl: fsdyn's Courant
 //   number (default 0.4); --interfoam-maxco: interFoam's maxCo = maxAlphaCo (default 1, the tutorial's; at
-//   0.5 its front matches fsdyn's within 0.05, docs/slosh.md; recorded file interfoam_dam_break_<N>_maxco<M>.txt); --separate: also runs fsdyn with sigma = 0 and with cfl / 2 (first-order time
-//   integration), and (with --interfoam=run) interFoam with a closed lid and with sigma = 0, and prints every
-//   front difference.
+//   0.5 its front matches fsdyn's within 0.05, docs/slosh.md; recorded file interfoam_dam_break_<N>_maxco<M>.txt);
+//   --separate: also runs fsdyn with sigma = 0 and with cfl / 2 (first-order time integration), and (with
+//   --interfoam=run) interFoam with a closed lid and with sigma = 0, and prints every front difference.
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <unistd.h>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -101,10 +102,11 @@ Run run_fsdyn(int n, int threads, double sigma, double cfl, double t_end, double
   r.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   r.steps = long(s.steps());
   r.ok = true;
-  std::printf("fsdyn %dx%d sigma %.3g cfl %.2g threads %d: %ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step "
-              "(wall), %.3f (cpu), %.1f MG-PCG its/step, volume error %.2e\n",
-              n, n, sigma, cfl, threads, r.steps, r.wall, r.cpu, r.wall * 1e6 / (double(r.steps) * n * n),
-              r.cpu * 1e6 / (double(r.steps) * n * n), double(pit) / r.steps, s.diagnostics().volume_error);
+  std::printf(
+      "fsdyn %dx%d sigma %.3g cfl %.2g threads %d: %ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step "
+      "(wall), %.3f (cpu), %.1f MG-PCG its/step, volume error %.2e\n",
+      n, n, sigma, cfl, threads, r.steps, r.wall, r.cpu, r.wall * 1e6 / (double(r.steps) * n * n),
+      r.cpu * 1e6 / (double(r.steps) * n * n), double(pit) / r.steps, s.diagnostics().volume_error);
   return r;
 }
 
@@ -119,9 +121,12 @@ Run read_interfoam(const std::string& path) {
     std::istringstream ls(line);
     std::string key;
     ls >> key;
-    if (key == "step_count") ls >> r.steps;
-    else if (key == "cpu_seconds") ls >> r.cpu;
-    else if (key == "wall_seconds") ls >> r.wall;
+    if (key == "step_count")
+      ls >> r.steps;
+    else if (key == "cpu_seconds")
+      ls >> r.cpu;
+    else if (key == "wall_seconds")
+      ls >> r.wall;
     else if (key == "front") {
       double t, T, Z;
       ls >> t >> T >> Z;
@@ -150,7 +155,10 @@ void print_fronts(const char* what, const History& a, const History& b) {
   std::printf("front Z (%s):", what);
   for (double T : kMmT) {
     const double a1 = front_at(a, T), a2 = front_at(b, T);
-    if (std::abs(a1 - a2) > dz) { dz = std::abs(a1 - a2); at = T; }
+    if (std::abs(a1 - a2) > dz) {
+      dz = std::abs(a1 - a2);
+      at = T;
+    }
     std::printf(" %.2f:%.3f/%.3f", T, a1, a2);
   }
   std::printf("\n  max |dZ| = %.3f at T = %.2f\n", dz, at);
@@ -172,27 +180,37 @@ int main(int argc, char** argv) {
   std::vector<int> threads;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a.rfind("--sigma=", 0) == 0) sigma = std::atof(a.c_str() + 8);
-    else if (a.rfind("--cfl=", 0) == 0) cfl = std::atof(a.c_str() + 6);
-    else if (a.rfind("--interfoam=", 0) == 0) interfoam = a.substr(12);
-    else if (a.rfind("--interfoam-maxco=", 0) == 0) maxco = std::atof(a.c_str() + 18);
-    else if (a == "--separate") separate = true;
-    else if (!have_n) { n = std::atoi(a.c_str()); have_n = true; }
-    else threads.push_back(std::atoi(a.c_str()));
+    if (a.rfind("--sigma=", 0) == 0)
+      sigma = std::atof(a.c_str() + 8);
+    else if (a.rfind("--cfl=", 0) == 0)
+      cfl = std::atof(a.c_str() + 6);
+    else if (a.rfind("--interfoam=", 0) == 0)
+      interfoam = a.substr(12);
+    else if (a.rfind("--interfoam-maxco=", 0) == 0)
+      maxco = std::atof(a.c_str() + 18);
+    else if (a == "--separate")
+      separate = true;
+    else if (!have_n) {
+      n = std::atoi(a.c_str());
+      have_n = true;
+    } else
+      threads.push_back(std::atoi(a.c_str()));
   }
   if (threads.empty()) threads = {1, 2};
   const double ts = std::sqrt(2 * 9.81 / kA), t_end = 3.0 / ts;
   double load[3] = {0, 0, 0};
-  if (getloadavg(load, 3) > 0) std::printf("load average %.2f %.2f %.2f on %ld cores\n", load[0], load[1], load[2], sysconf(_SC_NPROCESSORS_ONLN));
+  if (getloadavg(load, 3) > 0)
+    std::printf("load average %.2f %.2f %.2f on %ld cores\n", load[0], load[1], load[2], sysconf(_SC_NPROCESSORS_ONLN));
 
   Run first;
   for (int th : threads) {
     Run r = run_fsdyn(n, th, sigma, cfl, t_end, ts);
     if (!r.ok) return 1;
-    if (th == threads.front()) first = r;
+    if (th == threads.front())
+      first = r;
     else
-      std::printf("  %d vs %d threads: speed-up %.2f (wall), CPU ratio %.2f\n", th, threads.front(), first.wall / r.wall,
-                  r.cpu / first.cpu);
+      std::printf("  %d vs %d threads: speed-up %.2f (wall), CPU ratio %.2f\n", th, threads.front(),
+                  first.wall / r.wall, r.cpu / first.cpu);
   }
   std::printf("front Z at Martin & Moyce T:");
   for (double T : kMmT) std::printf(" %.2f:%.3f", T, front_at(first.front, T));
@@ -210,8 +228,8 @@ int main(int argc, char** argv) {
     std::printf("interFoam v1912 %dx%d (run now, tutorial settings: open top, sigma 0.07, maxCo %g): ", n, n, maxco);
   } else if (interfoam != "skip") {
     of = read_interfoam(recorded);
-    std::printf("interFoam v1912 %dx%d (recorded in bench/slosh/results/%s%s): ", n, n, recorded.substr(recorded.rfind('/') + 1).c_str(),
-                on_path ? "" : "; interFoam not on the PATH");
+    std::printf("interFoam v1912 %dx%d (recorded in bench/slosh/results/%s%s): ", n, n,
+                recorded.substr(recorded.rfind('/') + 1).c_str(), on_path ? "" : "; interFoam not on the PATH");
   }
   if (of.ok) {
     std::printf("%ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step (cpu)\n", of.steps, of.wall, of.cpu,

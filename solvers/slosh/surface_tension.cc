@@ -50,7 +50,7 @@ bool column_height(const FlowGrid& g, const std::vector<double>& c, const int x[
   return true;
 }
 
-// Height-function curvature of cell id along d (Popinet 2009 eq. 4 / its 3D form).
+// Height-function curvature of cell id along d (Popinet 2009; the 3D form is the mean-curvature formula of a graph).
 bool height_curvature(const FlowGrid& g, const std::vector<double>& c, const int id[3], int d, int s, double& kappa) {
   int tr[2] = {-1, -1}, nt = 0;
   for (int e = 0; e < g.dim(); ++e)
@@ -170,7 +170,8 @@ CurvatureField interface_curvature(const FlowGrid& g, const std::vector<double>&
         const Vec3 m = youngs_normal(g, c, i, j, k);
         int order[3] = {0, 1, 2};
         for (int a = 1; a < dim; ++a)  // insertion sort by |m_d|, largest first
-          for (int b = a; b > 0 && std::abs(m[order[b]]) > std::abs(m[order[b - 1]]); --b) std::swap(order[b], order[b - 1]);
+          for (int b = a; b > 0 && std::abs(m[order[b]]) > std::abs(m[order[b - 1]]); --b)
+            std::swap(order[b], order[b - 1]);
         const int id[3] = {i, j, k};
         for (int r = 0; r < dim; ++r) {
           const int d = order[r];
@@ -187,7 +188,8 @@ CurvatureField interface_curvature(const FlowGrid& g, const std::vector<double>&
   // 2. Mean of the neighbouring height-function curvatures; 3. smoothed-normal divergence.
   std::vector<double> cs;
   bool need_smooth = false;
-  for (std::size_t q = 0; q < band.size() && !need_smooth; ++q) need_smooth = band[q] && out.source[q] == CurvatureSource::kNone;
+  for (std::size_t q = 0; q < band.size() && !need_smooth; ++q)
+    need_smooth = band[q] && out.source[q] == CurvatureSource::kNone;
   if (!need_smooth) return out;
   cs = smoothed_fraction(g, c);
   const std::vector<double> kh = out.kappa;
@@ -206,7 +208,10 @@ CurvatureField interface_curvature(const FlowGrid& g, const std::vector<double>&
               const int a = i + di, b = j + dj, e = k + dk;
               if (a < 0 || a >= n0 || b < 0 || b >= n1 || e < 0 || e >= n2) continue;
               const std::size_t nb = g.cell(a, b, e);
-              if (sh[nb] == CurvatureSource::kHeight) { sum += kh[nb]; ++cnt; }
+              if (sh[nb] == CurvatureSource::kHeight) {
+                sum += kh[nb];
+                ++cnt;
+              }
             }
         const int id[3] = {i, j, k};
         if (cnt > 0) {

@@ -7,7 +7,7 @@
 //      228 (2009) 5838): 3 (2D) or 3 x 3 (3D) columns of 9 cells along the direction of the largest normal
 //      component (then the others), each column consistent (full at its liquid end, empty at its gas end);
 //      kappa from the second-order differences of the column heights;
-//   2. the mean of the height-function curvatures of the neighbouring interface cells (Popinet 2009, 3.2);
+//   2. the mean of the height-function curvatures of the neighbouring interface cells (as in Popinet 2009);
 //   3. div n of normals at cell vertices of the once-smoothed (1-2-1) volume fraction (Brackbill, Kothe &
 //      Zemach, J. Comput. Phys. 100 (1992) 335, with smoothing): first order, the last resort (thin
 //      filaments, under-resolved tips).
@@ -33,8 +33,8 @@ namespace fsdyn::slosh {
 enum class CurvatureSource : unsigned char { kNone, kHeight, kNeighbours, kSmoothedNormal, kPrescribed };
 
 struct CurvatureField {
-  std::vector<double> kappa;             // 1/m per cell; 0 where source is kNone
-  std::vector<CurvatureSource> source;   // per cell
+  std::vector<double> kappa;            // 1/m per cell; 0 where source is kNone
+  std::vector<CurvatureSource> source;  // per cell
 };
 
 // Curvature of the interface cells of c. With `prescribed` set, kappa = prescribed(cell centre) in every
@@ -47,7 +47,7 @@ CurvatureField interface_curvature(const FlowGrid& grid, const std::vector<doubl
 std::array<std::vector<double>, 3> surface_tension_force(const FlowGrid& grid, const std::vector<double>& c,
                                                          const CurvatureField& curvature, double sigma);
 
-// Capillary time-step limit (Brackbill et al. 1992, eq. 61): dt < sqrt(rho_mean h^3 / (2 pi sigma)),
+// Capillary time-step limit (Brackbill, Kothe & Zemach 1992): dt < sqrt(rho_mean h^3 / (2 pi sigma)),
 // rho_mean = (rho_liquid + rho_gas) / 2, h the smallest spacing; +infinity for sigma = 0.
 double capillary_dt(const FlowGrid& grid, double rho_liquid, double rho_gas, double sigma);
 // The same limit from the grid spacing alone (validation, before a FlowGrid exists).

@@ -36,7 +36,7 @@ inline double disc_rect_area(double xc, double yc, double r, double x0, double x
     const double p = cuts[i], q = cuts[i + 1];
     if (!(q > p)) continue;
     const double m = 0.5 * (p + q), s = std::sqrt(std::max(0.0, r * r - (m - xc) * (m - xc)));
-    const bool top_curve = yc + s < y1, bottom_curve = yc - s > y0;
+    const bool top_curve = yc + s<y1, bottom_curve = yc - s> y0;
     if (std::min(y1, yc + s) <= std::max(y0, yc - s)) continue;
     const double sq = F(q) - F(p), w = q - p;
     const double top = top_curve ? yc * w + sq : y1 * w;
@@ -51,8 +51,8 @@ inline std::vector<double> disc_fractions(const FlowGrid& g, double xc, double y
   std::vector<double> c(g.cell_count());
   for (int j = 0; j < g.n(1); ++j)
     for (int i = 0; i < g.n(0); ++i)
-      c[g.cell(i, j, 0)] = disc_rect_area(xc, yc, r, g.xf(0, i), g.xf(0, i + 1), g.xf(1, j), g.xf(1, j + 1)) /
-                           (g.h(0) * g.h(1));
+      c[g.cell(i, j, 0)] =
+          disc_rect_area(xc, yc, r, g.xf(0, i), g.xf(0, i + 1), g.xf(1, j), g.xf(1, j + 1)) / (g.h(0) * g.h(1));
   return c;
 }
 
@@ -78,8 +78,10 @@ inline std::vector<double> ball_fractions(const FlowGrid& g, const Vec3& xc, dou
           dmax += far * far;
         }
         double f;
-        if (dmax <= r * r) f = 1;
-        else if (dmin >= r * r) f = 0;
+        if (dmax <= r * r)
+          f = 1;
+        else if (dmin >= r * r)
+          f = 0;
         else {
           const int ns = 32;
           const double x0 = g.xf(0, i), hs = g.h(0) / ns;

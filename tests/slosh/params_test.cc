@@ -52,7 +52,7 @@ TEST(SloshParams, ChecksFillAndProbesAgainstTheContainer) {
     EXPECT_TRUE(f.count(want)) << want;
 }
 
-// Surface tension is accepted; one whose capillary limit (Brackbill et al. 1992, eq. 61:
+// Surface tension is accepted; one whose capillary limit (Brackbill et al. 1992:
 // sqrt((rho_l + rho_g) h^3 / (4 pi sigma)), 0.0658 s for water/air, sigma 0.07 N/m, h = 1/64 m) falls below
 // numerics.min_dt is refused.
 TEST(SloshParams, SurfaceTensionAndTheCapillaryLimit) {
