@@ -5,7 +5,8 @@
 namespace fsdyn::storage::detail {
 namespace {
 
-uint64_t byteswap64(uint64_t x) {
+// Used only on big-endian hosts (if constexpr below): clang warns that it is not emitted on little-endian ones.
+[[maybe_unused]] uint64_t byteswap64(uint64_t x) {
   x = ((x & 0x00000000ffffffffULL) << 32) | ((x & 0xffffffff00000000ULL) >> 32);
   x = ((x & 0x0000ffff0000ffffULL) << 16) | ((x & 0xffff0000ffff0000ULL) >> 16);
   return ((x & 0x00ff00ff00ff00ffULL) << 8) | ((x & 0xff00ff00ff00ff00ULL) >> 8);

@@ -2,8 +2,10 @@
 // 50 concurrent clients, each over its own gRPC channel and user token, for 60 s (FSDYN_LOAD_SECONDS to
 // change it) submit a small rig run, stream its results to the end, poll GetRun while it runs and list their
 // runs. Passes when no call failed other than intended refusals (RESOURCE_EXHAUSTED), the p99 GetRun
-// latency is under 50 ms, and the server's resident memory after the load is within 25 % (+ 16 MB) of what
-// it was after a warm-up. Prints its figures.
+// latency is under 50 ms, and the server's resident memory is stable: sampled every 5 s, it grows by less
+// than 10 % (+ 8 MB) over the second half of the run. (It rises during the first half: fsdynd keeps freed
+// heap blocks mapped for reuse, solvers/common/heap_reuse.h, so RSS climbs to the peak of concurrent stream
+// buffers and stays there; a leak would keep climbing.) Prints its figures.
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -126,27 +128,33 @@ TEST(LoadTest, FiftyClientsForAMinute) {
 
   std::vector<std::thread> threads;
   for (int i = 0; i < kClients; ++i) threads.emplace_back(client, i);
-  const double warmup = std::min(10.0, seconds / 6);
-  std::this_thread::sleep_for(std::chrono::duration<double>(warmup));
-  const double rss_before = rss_mb(h.server().pid());
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds - warmup));
+  const double rss_start = rss_mb(h.server().pid());
+  std::vector<double> rss;  // every 5 s
+  const auto begin = Clock::now();
+  while (std::chrono::duration<double>(Clock::now() - begin).count() < seconds) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::min(5.0, seconds / 12)));
+    rss.push_back(rss_mb(h.server().pid()));
+  }
   stop = true;
   for (auto& t : threads) t.join();
-  const double rss_after = rss_mb(h.server().pid());
+  const double rss_half = rss[rss.size() / 2 - 1], rss_after = rss.back();
 
   std::sort(tally.get_ms.begin(), tally.get_ms.end());
   auto pct = [&](double p) { return tally.get_ms.empty() ? -1 : tally.get_ms[static_cast<size_t>(p * (tally.get_ms.size() - 1))]; };
   std::printf(
       "load: clients=%d duration=%.0f s runs=%lld (%.1f/s) chunks_streamed=%lld getrun_calls=%zu p50=%.2f ms p99=%.2f ms "
-      "max=%.2f ms lists=%lld refusals=%lld errors=%lld rss_before=%.1f MB rss_after=%.1f MB (anchor: p99 < 50 ms)\n",
+      "max=%.2f ms lists=%lld refusals=%lld errors=%lld rss_start=%.1f MB rss_half=%.1f MB rss_after=%.1f MB (anchor: p99 < 50 ms)\n",
       kClients, seconds, static_cast<long long>(tally.runs), tally.runs / seconds, static_cast<long long>(tally.streamed_chunks),
       tally.get_ms.size(), pct(0.5), pct(0.99), pct(1.0), static_cast<long long>(tally.lists),
-      static_cast<long long>(tally.refusals), static_cast<long long>(tally.errors), rss_before, rss_after);
+      static_cast<long long>(tally.refusals), static_cast<long long>(tally.errors), rss_start, rss_half, rss_after);
+  std::printf("load: rss every %.0f s:", std::min(5.0, seconds / 12));
+  for (double r : rss) std::printf(" %.0f", r);
+  std::printf(" MB\n");
   for (const auto& e : tally.first_errors) std::printf("load: error %s\n", e.c_str());
   EXPECT_EQ(tally.errors, 0);
   EXPECT_GT(tally.runs, kClients);
   EXPECT_LT(pct(0.99), 50.0);
-  EXPECT_LT(rss_after, rss_before * 1.25 + 16.0);
+  EXPECT_LT(rss_after, rss_half * 1.10 + 8.0);
 }
 
 }  // namespace
