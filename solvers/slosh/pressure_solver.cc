@@ -5,6 +5,9 @@
 
 namespace fsdyn::slosh {
 namespace {
+// Levels below this many cells run serially: a parallel region costs two futex round trips (tens of
+// microseconds in a VM), more than a sweep over a few thousand cells (docs/slosh.md, Threads).
+constexpr std::size_t kParallelCells = 16384;
 // Red-black Gauss-Seidel sweeps before and after each coarse correction: V(2,2) measured 0.80 us/cell/step
 // on the 80^2 dam break, against 1.07 for V(1,1) (12.5 CG iterations) and 0.88 for V(3,3).
 constexpr int kSweeps = 2;
@@ -89,7 +92,7 @@ void PressureSolver::apply_level(int li, const std::vector<double>& x, std::vect
   const Level& l = levels_[li];
   const int nx = l.n[0], ny = l.n[1], nz = l.n[2];
   const std::size_t sy = nx, sz = std::size_t(nx) * ny;
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (sz * nz >= kParallelCells)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
@@ -112,7 +115,7 @@ void PressureSolver::smooth(int li, int colour_first, int sweeps) {
   for (int s = 0; s < sweeps; ++s)
     for (int pass = 0; pass < 2; ++pass) {
       const int colour = (colour_first + pass) % 2;
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (sz * nz >= kParallelCells)
       for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j)
           for (int i = (j + k + colour) % 2; i < nx; i += 2) {
@@ -156,7 +159,7 @@ void PressureSolver::vcycle(int li) {
         c.b[cc] += l.b[f] - l.r[f];
       }
   vcycle(li + 1);
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (l.cells() >= kParallelCells)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
