@@ -80,15 +80,16 @@ fuzz: deps deps-fuzz
 	cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DFSDYN_BUILD_FUZZ=ON \
 	  -DFSDYN_SOLVERS=rig -DFSDYN_BUILD_TESTS=OFF -DFSDYN_BUILD_BENCH=OFF
 	cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_case_file fuzz_spec_json fuzz_http_request
-	@set -e; for t in case_file spec_json http_request; do \
+	@set -e; failed=""; for t in case_file spec_json http_request; do \
 	  mkdir -p $(FUZZ_DIR)/corpus/$$t fuzz/regressions/$$t; cp -n fuzz/corpus/$$t/* $(FUZZ_DIR)/corpus/$$t/ 2>/dev/null || true; \
 	  echo "make fuzz: fuzz_$$t for $(FUZZ_SECONDS) s"; \
-	  rc=0; ASAN_OPTIONS=detect_leaks=1 $(FUZZ_DIR)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
+	  rc=0; FSDYN_FUZZ_TOLERATE_KNOWN=1 ASAN_OPTIONS=detect_leaks=1 $(FUZZ_DIR)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
 	    -rss_limit_mb=2048 -artifact_prefix=fuzz/regressions/$$t/ -print_final_stats=1 $(FUZZ_DIR)/corpus/$$t \
 	    > $(FUZZ_DIR)/fuzz_$$t.log 2>&1 || rc=$$?; \
 	  grep -E '^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss_mb|==[0-9]+==ERROR|SUMMARY)' $(FUZZ_DIR)/fuzz_$$t.log || true; \
-	  if [ $$rc -ne 0 ]; then tail -40 $(FUZZ_DIR)/fuzz_$$t.log; echo "make fuzz: fuzz_$$t found a crash (see fuzz/regressions/$$t/)"; exit $$rc; fi; \
-	done
+	  if [ $$rc -ne 0 ]; then tail -40 $(FUZZ_DIR)/fuzz_$$t.log; echo "make fuzz: fuzz_$$t found a crash (see fuzz/regressions/$$t/)"; failed="$$failed $$t"; fi; \
+	done; \
+	if [ -n "$$failed" ]; then echo "make fuzz: crashes in:$$failed"; exit 1; fi
 
 # The suite under AddressSanitizer and UndefinedBehaviorSanitizer (a full build of its own: ~20 min on 2 cores).
 test-sanitize: deps

@@ -68,10 +68,23 @@ void validate(const fsdyn::v1::CreateRunRequest& request) {
 
 }  // namespace
 
+// With FSDYN_FUZZ_TOLERATE_KNOWN set (make fuzz), the open findings of fuzz/regressions/known_open.txt are
+// let through, so that the fuzzer goes on looking for others instead of stopping at the same bug; the
+// regression test does not set it and checks that they still fail.
+bool tolerate_known(const std::exception& e) {
+  static const bool tolerate = std::getenv("FSDYN_FUZZ_TOLERATE_KNOWN") != nullptr;
+  return tolerate && std::string_view(e.what()).find("out_of_range.406") != std::string_view::npos;
+}
+
 void one_case_file(const uint8_t* data, size_t size) {
   fsdyn::v1::RunSpec spec;
-  const auto violations =
-      client::parse_strict_json(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.json", spec);
+  std::vector<client::FieldViolation> violations;
+  try {
+    violations = client::parse_strict_json(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.json", spec);
+  } catch (const std::exception& e) {
+    if (!tolerate_known(e)) throw;
+    return;
+  }
   if (!violations.empty()) return;
   fsdyn::v1::CreateRunRequest r;
   *r.mutable_spec() = std::move(spec);

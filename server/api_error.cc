@@ -156,7 +156,9 @@ std::string to_http_json(const ApiError& error) {
   out += ",\"status\":\"";
   out += code_name(error.code);
   out += "\",\"message\":";
-  out += nlohmann::json(error.message).dump();
+  // The message may quote the request (a path, a field name) in any bytes: invalid UTF-8 becomes U+FFFD instead
+  // of an exception (fuzz/regressions/http_request/invalid_utf8_path_404.txt terminated fsdynd).
+  out += nlohmann::json(error.message).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   out += ",\"details\":";
   out += details;
   out += "}}";
