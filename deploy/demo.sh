@@ -50,6 +50,9 @@ PY
 run_case rig/seed_nominal "lambda1,beta"
 # A stability map over the seed's upper-body inertia, computed in parallel on the worker.
 run_case rig/sweep_s3_iyy "max_real_part,verdict"
+# The seed's central sloshing case on a coarse grid (16 cells per radius, ~20 s of CPU): glycerin in a half-full
+# sphere on a 25 cm arm spun up to 60 rpm (run I3); the free surface climbs outboard and falls inboard.
+run_case slosh/seed_i3_coarse "h_inside.outboard,h_inside.inboard"
 echo
 echo "== the same run over HTTP/JSON: curl http://127.0.0.1:$http_port/v1/runs?page_size=5"
 python3 - "$http_port" <<'PY'
