@@ -1,8 +1,26 @@
 // Geometric VOF advection (specs/seed-sloshing-cfd.md 8.2 item 3): PLIC reconstruction with Youngs normals
 // and direction-split flux polygons, made conservative by Weymouth & Yue (2010): each 1D sweep adds
 // c_c dt d(u_d)/dx_d with c_c = H(c^n - 1/2) frozen over the step, so the sweeps sum to c_c div(u) = 0.
+//
+// Cut cells (docs/slosh.md, Volume in cut cells). c is the fraction of a cell's open volume o V. Three
+// things keep the liquid volume exact there, where the split sweeps alone lost up to 1.5e-3 of it by
+// clipping (R-I1):
+//  1. The dilatation term uses the sweep's divergence minus 1/dim of the cell's total divergence, so the
+//     sweeps sum to exactly zero per cell whatever the projection residual (Weymouth & Yue's sum is
+//     c_c div u, which is the pressure tolerance, not zero).
+//  2. A cut donor never gives more liquid, nor more gas, than its open volume holds: a face's flux volume
+//     Q = a U dt A is split into liquid F and gas Q - F with F <= w c o V and Q - F <= w (1 - c) o V, w the
+//     face's share of the donor's outflow in this sweep. (In a full cell the PLIC sub-box already obeys
+//     this for sweep Courant numbers <= 1/2, so boxes are unchanged.)
+//  3. What still falls outside [0, 1] (a small cell that receives more than its open volume in one sweep:
+//     the 1D divergence of a cut cell is not bounded by the Courant number) is not clipped away but moved
+//     to connected neighbours (open faces), interface cells first, proportional to their room (liquid) or
+//     content (deficit), up to kRings face rings: the flux-redistribution idea of cut-cell methods
+//     (Colella et al., J. Comput. Phys. 211, 2006). Only a remainder that finds no room there is clipped
+//     and returned.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "solvers/slosh/plic.h"
 #include "solvers/slosh/slosh_solver.h"
@@ -10,7 +28,60 @@
 namespace fsdyn::slosh {
 namespace {
 constexpr double kPure = 1e-12;  // |c| or |1 - c| below this: a pure cell, no reconstruction
+constexpr int kRings = 3;        // face rings searched for room when redistributing an excess
+
+// Moves the excess volume e (m^3; > 0: liquid above the open volume, < 0: missing liquid) of cell q, whose c
+// is already clamped to [0, 1], into connected neighbours. Returns what found no room.
+double redistribute(const FlowGrid& g, std::vector<double>& c, std::size_t q, double e,
+                    std::vector<std::size_t>& ring, std::vector<std::size_t>& next, std::vector<std::size_t>& seen) {
+  const int dim = g.dim();
+  const int nx = g.n(0), ny = g.n(1);
+  const double vol = g.cell_volume();
+  ring.assign(1, q);
+  seen.assign(1, q);
+  auto capacity = [&](std::size_t n) {
+    const double room = e > 0 ? 1 - c[n] : c[n];
+    return std::max(room, 0.0) * g.open(n) * vol;
+  };
+  for (int r = 0; r < kRings && e != 0; ++r) {
+    next.clear();
+    for (std::size_t p : ring) {
+      const int i = int(p % nx), j = int((p / nx) % ny), k = int(p / (std::size_t(nx) * ny));
+      const int id[3] = {i, j, k};
+      for (int d = 0; d < dim; ++d) {
+        const std::size_t flo = g.face(d, i, j, k), fhi = flo + g.face_stride(d, d);
+        const std::size_t cs = g.cell_stride(d);
+        if (id[d] > 0 && g.aperture(d, flo) > 0 && g.open(p - cs) > 0) next.push_back(p - cs);
+        if (id[d] + 1 < g.n(d) && g.aperture(d, fhi) > 0 && g.open(p + cs) > 0) next.push_back(p + cs);
+      }
+    }
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    std::vector<std::size_t> fresh;
+    for (std::size_t n : next)
+      if (std::find(seen.begin(), seen.end(), n) == seen.end()) fresh.push_back(n);
+    seen.insert(seen.end(), fresh.begin(), fresh.end());
+    // Interface cells of the ring first (no new flotsam), then any cell of the ring.
+    for (int pass = 0; pass < 2 && e != 0; ++pass) {
+      double total = 0;
+      for (std::size_t n : fresh)
+        if (pass == 1 || (c[n] > kPure && c[n] < 1 - kPure)) total += capacity(n);
+      if (total <= 0) continue;
+      const double take = std::min(std::abs(e), total), share = take / total;
+      for (std::size_t n : fresh) {
+        if (pass == 0 && !(c[n] > kPure && c[n] < 1 - kPure)) continue;
+        const double dv = share * capacity(n);
+        c[n] = std::clamp(c[n] + (e > 0 ? dv : -dv) / (g.open(n) * vol), 0.0, 1.0);
+      }
+      e = e > 0 ? e - take : e + take;
+      if (std::abs(e) <= 1e-300) e = 0;
+    }
+    ring = std::move(fresh);
+  }
+  return std::abs(e);
 }
+
+}  // namespace
 
 Vec3 youngs_normal(const FlowGrid& g, const std::vector<double>& c, int i, int j, int k) {
   const int nx = g.n(0), ny = g.n(1), nz = g.n(2);
@@ -45,14 +116,32 @@ double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const s
   const int dim = g.dim();
   const int nx = g.n(0), ny = g.n(1), nz = g.n(2);
   const std::size_t ncell = g.cell_count();
+  const double vol = g.cell_volume();
   std::vector<unsigned char> cc(ncell);
   for (std::size_t q = 0; q < ncell; ++q) cc[q] = c[q] > 0.5 ? 1 : 0;
+  // Total divergence volume of each open cell over dt (item 1 of the header), m^3.
+  std::vector<double> div_total(ncell, 0.0);
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t q = g.cell(i, j, k);
+        if (g.open(q) <= 0) continue;
+        double s = 0;
+        for (int d = 0; d < dim; ++d) {
+          const std::size_t flo = g.face(d, i, j, k), fhi = flo + g.face_stride(d, d);
+          s += (g.aperture(d, fhi) * u[d][fhi] - g.aperture(d, flo) * u[d][flo]) * dt * g.face_area(d);
+        }
+        div_total[q] = s / dim;
+      }
   std::vector<Vec3> normal(ncell);
-  std::vector<double> alpha(ncell);
+  std::vector<double> alpha(ncell), excess(ncell, 0.0);
+  std::vector<std::size_t> ring, next, seen;
   double clipped = 0;
   for (int sweep = 0; sweep < dim; ++sweep) {
     const int d = (sweep + sweep_offset) % dim;
-    const double hd = g.h(d), area = g.face_area(d), vol = g.cell_volume();
+    const double hd = g.h(d), area = g.face_area(d);
+    const std::size_t fs = g.face_stride(d, d);
     // Reconstruction in the cells that hold an interface.
 #pragma omp parallel for collapse(2) schedule(static)
     for (int k = 0; k < nz; ++k)
@@ -69,7 +158,7 @@ double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const s
           normal[q] = m;
           alpha[q] = plic_alpha(m, c[q], dim);
         }
-    // Fluxes through the d-faces (volume, m^3).
+    // Fluxes through the d-faces (liquid volume, m^3).
     std::vector<double> flux(g.face_count(d), 0.0);
     const int f0 = g.fn(d, 0), f1 = g.fn(d, 1), f2 = g.fn(d, 2);
     const std::size_t cs = g.cell_stride(d);
@@ -94,12 +183,26 @@ double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const s
             else frac = U > 0 ? plic_sub_volume(m, alpha[donor], dim, d, 1 - s, 1)
                               : plic_sub_volume(m, alpha[donor], dim, d, 0, s);
           }
-          flux[f] = g.aperture(d, f) * U * dt * area * frac;
+          const double Q = g.aperture(d, f) * U * dt * area;  // signed flux volume
+          double F = Q * frac;
+          const double od = g.open(donor);
+          if (od < 1) {
+            // Item 2: the donor's liquid and gas bound its liquid outflow, shared between its outflow faces.
+            const std::size_t dlo = U > 0 ? f - fs : f, dhi = U > 0 ? f : f + fs;  // donor's two d-faces
+            const double out_lo = std::max(-g.aperture(d, dlo) * u[d][dlo], 0.0);
+            const double out_hi = std::max(g.aperture(d, dhi) * u[d][dhi], 0.0);
+            const double aq = std::abs(Q), w = aq / ((out_lo + out_hi) * dt * area);
+            const double liquid = w * cd * od * vol, gas = w * (1 - cd) * od * vol;
+            double af = std::abs(F);
+            if (aq > liquid + gas) af = aq * cd;  // more than the cell leaves: the mixture flows out
+            else af = std::clamp(af, aq - gas, liquid);
+            F = std::copysign(af, Q);
+          }
+          flux[f] = F;
         }
-    // Conservative update with the Weymouth-Yue divergence term.
-    const std::size_t fs = g.face_stride(d, d);
-    double clip_sweep = 0;
-#pragma omp parallel for collapse(2) schedule(static) reduction(+ : clip_sweep)
+    // Conservative update with the Weymouth-Yue divergence term (item 1); excess kept for item 3.
+    bool any = false;
+#pragma omp parallel for collapse(2) schedule(static) reduction(|| : any)
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
@@ -108,13 +211,24 @@ double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const s
           if (o <= 0) continue;
           const std::size_t flo = g.face(d, i, j, k), fhi = flo + fs;
           const double div = (g.aperture(d, fhi) * u[d][fhi] - g.aperture(d, flo) * u[d][flo]) * dt * area;
-          double v = c[q] * o * vol - (flux[fhi] - flux[flo]) + cc[q] * div;
-          double cn = v / (o * vol);
-          if (cn < 0) { clip_sweep += -cn * o * vol; cn = 0; }
-          else if (cn > 1) { clip_sweep += (cn - 1) * o * vol; cn = 1; }
-          c[q] = cn;
+          const double v = c[q] * o * vol - (flux[fhi] - flux[flo]) + cc[q] * (div - div_total[q]);
+          const double cn = v / (o * vol);
+          if (cn < 0 || cn > 1) {
+            const double cl = std::clamp(cn, 0.0, 1.0);
+            excess[q] = v - cl * o * vol;
+            c[q] = cl;
+            any = true;
+          } else {
+            c[q] = cn;
+          }
         }
-    clipped += clip_sweep;
+    if (!any) continue;
+    // Item 3, serial and in cell order (deterministic): rare, a few cells per sweep.
+    for (std::size_t q = 0; q < ncell; ++q) {
+      if (excess[q] == 0) continue;
+      clipped += redistribute(g, c, q, excess[q], ring, next, seen);
+      excess[q] = 0;
+    }
   }
   return clipped;
 }
