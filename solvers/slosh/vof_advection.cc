@@ -2,22 +2,22 @@
 // and direction-split flux polygons, made conservative by Weymouth & Yue (2010): each 1D sweep adds
 // c_c dt d(u_d)/dx_d with c_c = H(c^n - 1/2) frozen over the step, so the sweeps sum to c_c div(u) = 0.
 //
-// Cut cells (docs/slosh.md, Volume in cut cells). c is the fraction of a cell's open volume o V. Three
-// things keep the liquid volume exact there, where the split sweeps alone lost up to 1.5e-3 of it by
-// clipping (R-I1):
-//  1. The dilatation term uses the sweep's divergence minus 1/dim of the cell's total divergence, so the
-//     sweeps sum to exactly zero per cell whatever the projection residual (Weymouth & Yue's sum is
-//     c_c div u, which is the pressure tolerance, not zero).
-//  2. A cut donor never gives more liquid, nor more gas, than its open volume holds: a face's flux volume
+// Cut cells (docs/slosh.md, Volume in cut cells). c is the fraction of a cell's open volume o V. The split
+// sweeps with plain clipping lost up to 1.5e-3 of the liquid where the surface crosses cut cells (R-I1):
+// the 1D divergence of a cut cell is not bounded by the sweep's Courant number (a small cell with a full
+// face can receive or lose several times its open volume in one sweep), so c left [0, 1] by far. Two
+// things keep the liquid volume exact there:
+//  1. A cut donor never gives more liquid, nor more gas, than its open volume holds: a face's flux volume
 //     Q = a U dt A is split into liquid F and gas Q - F with F <= w c o V and Q - F <= w (1 - c) o V, w the
 //     face's share of the donor's outflow in this sweep. (In a full cell the PLIC sub-box already obeys
 //     this for sweep Courant numbers <= 1/2, so boxes are unchanged.)
-//  3. What still falls outside [0, 1] (a small cell that receives more than its open volume in one sweep:
-//     the 1D divergence of a cut cell is not bounded by the Courant number) is not clipped away but moved
-//     to connected neighbours (open faces), interface cells first, proportional to their room (liquid) or
-//     content (deficit), up to kRings face rings: the flux-redistribution idea of cut-cell methods
-//     (Colella et al., J. Comput. Phys. 211, 2006). Only a remainder that finds no room there is clipped
-//     and returned.
+//  2. What still falls outside [0, 1] (a receiver with less room than its inflow) is not clipped away but
+//     moved to connected neighbours (open faces), interface cells first, proportional to their room
+//     (excess liquid) or content (missing liquid), up to kRings face rings: the flux-redistribution idea of
+//     cut-cell methods (Colella et al., J. Comput. Phys. 211, 2006). Only a remainder that finds no room
+//     there is clipped and returned.
+// The volume then changes per step by sum over cells of c_c div(u) dt, the projection residual in the
+// liquid (measured <= 1e-15 of the volume per step in R-I1), and by round-off.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -119,21 +119,6 @@ double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const s
   const double vol = g.cell_volume();
   std::vector<unsigned char> cc(ncell);
   for (std::size_t q = 0; q < ncell; ++q) cc[q] = c[q] > 0.5 ? 1 : 0;
-  // Total divergence volume of each open cell over dt (item 1 of the header), m^3.
-  std::vector<double> div_total(ncell, 0.0);
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t q = g.cell(i, j, k);
-        if (g.open(q) <= 0) continue;
-        double s = 0;
-        for (int d = 0; d < dim; ++d) {
-          const std::size_t flo = g.face(d, i, j, k), fhi = flo + g.face_stride(d, d);
-          s += (g.aperture(d, fhi) * u[d][fhi] - g.aperture(d, flo) * u[d][flo]) * dt * g.face_area(d);
-        }
-        div_total[q] = s / dim;
-      }
   std::vector<Vec3> normal(ncell);
   std::vector<double> alpha(ncell), excess(ncell, 0.0);
   std::vector<std::size_t> ring, next, seen;
@@ -187,7 +172,7 @@ double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const s
           double F = Q * frac;
           const double od = g.open(donor);
           if (od < 1) {
-            // Item 2: the donor's liquid and gas bound its liquid outflow, shared between its outflow faces.
+            // Item 1: the donor's liquid and gas bound its liquid outflow, shared between its outflow faces.
             const std::size_t dlo = U > 0 ? f - fs : f, dhi = U > 0 ? f : f + fs;  // donor's two d-faces
             const double out_lo = std::max(-g.aperture(d, dlo) * u[d][dlo], 0.0);
             const double out_hi = std::max(g.aperture(d, dhi) * u[d][dhi], 0.0);
@@ -200,7 +185,7 @@ double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const s
           }
           flux[f] = F;
         }
-    // Conservative update with the Weymouth-Yue divergence term (item 1); excess kept for item 3.
+    // Conservative update with the Weymouth-Yue divergence term; the excess is kept for item 2.
     bool any = false;
 #pragma omp parallel for collapse(2) schedule(static) reduction(|| : any)
     for (int k = 0; k < nz; ++k)
@@ -211,7 +196,7 @@ double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const s
           if (o <= 0) continue;
           const std::size_t flo = g.face(d, i, j, k), fhi = flo + fs;
           const double div = (g.aperture(d, fhi) * u[d][fhi] - g.aperture(d, flo) * u[d][flo]) * dt * area;
-          const double v = c[q] * o * vol - (flux[fhi] - flux[flo]) + cc[q] * (div - div_total[q]);
+          const double v = c[q] * o * vol - (flux[fhi] - flux[flo]) + cc[q] * div;
           const double cn = v / (o * vol);
           if (cn < 0 || cn > 1) {
             const double cl = std::clamp(cn, 0.0, 1.0);
@@ -223,7 +208,7 @@ double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const s
           }
         }
     if (!any) continue;
-    // Item 3, serial and in cell order (deterministic): rare, a few cells per sweep.
+    // Item 2, serial and in cell order (deterministic): rare, a few cells per sweep.
     for (std::size_t q = 0; q < ncell; ++q) {
       if (excess[q] == 0) continue;
       clipped += redistribute(g, c, q, excess[q], ring, next, seen);

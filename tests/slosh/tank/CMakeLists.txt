@@ -4,11 +4,14 @@
 #   fsdyn_slosh_tank_validation  fast flow-solver checks of spec 7.2 / 7.4 (label validation)
 #   fsdyn_slosh_tank_long        seed reproduction runs at validation resolution (label long)
 file(GLOB FSDYN_SLOSH_TANK_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# The cut-cell VOF conservation test is a fast physics check (label validation), not a unit test.
+list(FILTER FSDYN_SLOSH_TANK_UNIT_TESTS EXCLUDE REGEX "/vof_cut_cell_conservation_test\\.cc$")
 add_executable(fsdyn_slosh_tank_unit ${FSDYN_SLOSH_TANK_UNIT_TESTS})
 target_link_libraries(fsdyn_slosh_tank_unit PRIVATE fsdyn_slosh GTest::gtest_main)
 gtest_discover_tests(fsdyn_slosh_tank_unit PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 file(GLOB FSDYN_SLOSH_TANK_VALIDATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_validation.cc)
+list(APPEND FSDYN_SLOSH_TANK_VALIDATION_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/vof_cut_cell_conservation_test.cc)
 if(FSDYN_SLOSH_TANK_VALIDATION_TESTS)
   add_executable(fsdyn_slosh_tank_validation ${FSDYN_SLOSH_TANK_VALIDATION_TESTS})
   target_link_libraries(fsdyn_slosh_tank_validation PRIVATE fsdyn_slosh GTest::gtest_main)
