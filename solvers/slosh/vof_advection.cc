@@ -31,9 +31,11 @@ constexpr double kPure = 1e-12;  // |c| or |1 - c| below this: a pure cell, no r
 constexpr int kRings = 3;        // face rings searched for room when redistributing an excess
 
 // Moves the excess volume e (m^3; > 0: liquid above the open volume, < 0: missing liquid) of cell q, whose c
-// is already clamped to [0, 1], into connected neighbours. Returns what found no room.
+// is already clamped to [0, 1], into connected neighbours. Returns what found no room. The vectors are work
+// buffers, reused between calls.
 double redistribute(const FlowGrid& g, std::vector<double>& c, std::size_t q, double e,
-                    std::vector<std::size_t>& ring, std::vector<std::size_t>& next, std::vector<std::size_t>& seen) {
+                    std::vector<std::size_t>& ring, std::vector<std::size_t>& next, std::vector<std::size_t>& seen,
+                    std::vector<std::size_t>& fresh) {
   const int dim = g.dim();
   const int nx = g.n(0), ny = g.n(1);
   const double vol = g.cell_volume();
@@ -57,7 +59,7 @@ double redistribute(const FlowGrid& g, std::vector<double>& c, std::size_t q, do
     }
     std::sort(next.begin(), next.end());
     next.erase(std::unique(next.begin(), next.end()), next.end());
-    std::vector<std::size_t> fresh;
+    fresh.clear();
     for (std::size_t n : next)
       if (std::find(seen.begin(), seen.end(), n) == seen.end()) fresh.push_back(n);
     seen.insert(seen.end(), fresh.begin(), fresh.end());
@@ -76,7 +78,7 @@ double redistribute(const FlowGrid& g, std::vector<double>& c, std::size_t q, do
       e = e > 0 ? e - take : e + take;
       if (std::abs(e) <= 1e-300) e = 0;
     }
-    ring = std::move(fresh);
+    ring.swap(fresh);
   }
   return std::abs(e);
 }
@@ -121,7 +123,7 @@ double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const s
   for (std::size_t q = 0; q < ncell; ++q) cc[q] = c[q] > 0.5 ? 1 : 0;
   std::vector<Vec3> normal(ncell);
   std::vector<double> alpha(ncell), excess(ncell, 0.0);
-  std::vector<std::size_t> ring, next, seen;
+  std::vector<std::size_t> ring, next, seen, fresh;  // work buffers of redistribute()
   double clipped = 0;
   for (int sweep = 0; sweep < dim; ++sweep) {
     const int d = (sweep + sweep_offset) % dim;
@@ -211,7 +213,7 @@ double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const s
     // Item 2, serial and in cell order (deterministic): rare, a few cells per sweep.
     for (std::size_t q = 0; q < ncell; ++q) {
       if (excess[q] == 0) continue;
-      clipped += redistribute(g, c, q, excess[q], ring, next, seen);
+      clipped += redistribute(g, c, q, excess[q], ring, next, seen, fresh);
       excess[q] = 0;
     }
   }
