@@ -2,7 +2,7 @@
 // and direction-split flux polygons, made conservative by Weymouth & Yue (2010): each 1D sweep adds
 // c_c dt d(u_d)/dx_d with c_c = H(c^n - 1/2) frozen over the step, so the sweeps sum to c_c div(u) = 0.
 //
-// Cut cells (docs/slosh.md, Volume in cut cells). c is the fraction of a cell's open volume o V. The split
+// Cut cells (issues 5 and 6). c is the fraction of a cell's open volume o V. The split
 // sweeps with plain clipping lost up to 1.5e-3 of the liquid where the surface crosses cut cells (R-I1):
 // the 1D divergence of a cut cell is not bounded by the sweep's Courant number (a small cell with a full
 // face can receive or lose several times its open volume in one sweep), so c left [0, 1] by far. Two
@@ -17,7 +17,8 @@
 //     cut-cell methods (Colella et al., J. Comput. Phys. 211, 2006). Only a remainder that finds no room
 //     there is clipped and returned.
 // The volume then changes per step by sum over cells of c_c div(u) dt, the projection residual in the
-// liquid (measured <= 1e-15 of the volume per step in R-I1), and by round-off.
+// liquid (R-I1 at 8 cells per radius: at most 2.2e-12 of the volume per step, 1e-11 over 0.6 s), and by
+// round-off. Measurements and the rejected variants: tests/slosh/tank/vof_cut_cell_conservation_test.cc.
 #include <algorithm>
 #include <cmath>
 #include <vector>

@@ -1,9 +1,17 @@
-// Liquid volume conservation of the VOF transport in cut cells (issues 5 and 6; docs/slosh.md, Volume in cut
-// cells). Reference: the exact liquid volume of the initial state (sum of c o V), which the transport must
-// keep to 1e-10 relative per step and over the run (the spec's A2 asks 1e-8 in every test; the split
-// sweeps with plain clipping lost 4e-7 to 1.5e-3 here, see the figures printed). A rigid rotation about an
-// axis through the centre of a sphere is tangent to its wall, so after one revolution the exact solution
-// is the initial state again: the shape error is the scheme's, stated as a measured bound.
+// Liquid volume conservation of the VOF transport in cut cells (issues 5 and 6; the scheme's header is
+// solvers/slosh/vof_advection.cc). Reference: the exact liquid volume of the initial state (sum of c o V),
+// which the transport must keep to 1e-10 relative per step and over the run (the spec's A2 asks 1e-8 in
+// every test). A rigid rotation about an axis through the centre of a sphere is tangent to its wall, so
+// after one revolution the exact solution is the initial state again: the shape error is the scheme's,
+// bounded by 0.05 (measured 0.023; 0.047 with the old clipping).
+//
+// Measured with the split sweeps and plain clipping (before the cut-cell fix), in the order of the tests:
+// volume errors 4.4e-3 / 3.5e-4 / 1.5e-3 (worst steps 5.3e-4 / 1.4e-4 / 1.1e-4). In R-I1 (0.6 s) all of
+// the loss was clipping in cut cells (open < 1), in all three sweep directions: 3490 over-fills removing
+// 1.9e-6 m^3 and 1201 under-fills adding 5.3e-7 m^3, against ~1e-19 m^3 in full cells. A variant that
+// also dropped the Weymouth-Yue c_c div u term (sweeps summing to exactly zero per cell) lost 1.9e-5 in
+// the first step of the impulsive H4 spin-up, whose initial field is not discretely solenoidal (cells
+// compressed by 19 %): rejected; the Weymouth-Yue form keeps full cells full there.
 #include <gtest/gtest.h>
 
 #include <algorithm>
