@@ -12,6 +12,6 @@ target_include_directories(fsdyn_client PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsdyn_client PUBLIC fsdyn_proto fmt::fmt PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(fsdyn main.cc common.cc cmd_submit.cc cmd_runs.cc cmd_watch.cc cmd_history.cc cmd_examples.cc
-                     cmd_rig.cc cmd_plot.cc cmd_compare.cc cmd_export.cc)
+                     cmd_rig.cc cmd_plot.cc cmd_compare.cc cmd_export.cc cmd_artifacts.cc)
 # fsdyn_results: plot, compare and export (issue 9, docs/results.md).
 target_link_libraries(fsdyn PRIVATE fsdyn_client fsdyn_results CLI11::CLI11)

@@ -130,7 +130,7 @@ std::vector<FieldViolation> parse_strict_json(std::string_view text, std::string
   json j;
   try {
     j = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range.406 for numbers such as 1e400
     out.push_back({std::string(origin), fmt::format("malformed JSON: {}", e.what())});
     return out;
   }

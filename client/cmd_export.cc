@@ -48,6 +48,13 @@ int run_export(const Globals& g, const ExportArgs& a) {
     auto out = results::write_vtk(run, dir, run.run.kind(), a.stride, v);
     if (!out) return report_violations(to_client(v));
     std::cerr << fmt::format("wrote {} ({} files; open it in ParaView)\n", out->pvd, out->files.size());
+    // The solver's own field files (.vti/.pvd), when it wrote any, beside the channel series.
+    fsdyn::v1::ListRunArtifactsResponse list;
+    if (CallError e = fetch_artifact_list(conn, id, &list); !e.ok()) return report(e);
+    std::vector<std::string> names, written;
+    for (const auto& x : list.artifacts()) names.push_back(x.name());
+    if (CallError e = download_artifacts(conn, id, names, dir + "/fields", &written); !e.ok()) return report(e);
+    if (!written.empty()) std::cerr << fmt::format("wrote {} field files into {}/fields\n", written.size(), dir);
   }
   return kExitOk;
 }

@@ -91,7 +91,7 @@ namespace {
 
 struct PlotArgs {
   std::vector<std::string> ids, channels;
-  std::string x_channel, out_file, view = "auto", title, x_label, y_label, field_file, array = "volume_fraction";
+  std::string x_channel, out_file, view = "auto", title, x_label, y_label, field_file, artifact, array = "volume_fraction";
   ReferenceArgs reference;
   std::string reference_label;
   std::vector<double> times;
@@ -113,7 +113,9 @@ int run_plot(const Globals& g, PlotArgs a) {
   std::vector<FieldViolation> violations;
   if (a.out_file.empty()) a.out_file = (a.ids.empty() ? std::string("plot") : a.ids.front()) + ".png";
   if (!results::image_format_of(a.out_file)) violations.push_back({"-o", "must end in .png, .svg or .pdf, got " + a.out_file});
-  if (a.view == "vof" && a.field_file.empty()) violations.push_back({"--field", "the vof view reads a .vti field file"});
+  if (a.view == "vof" && a.field_file.empty() == a.artifact.empty())
+    violations.push_back({"--field", "the vof view reads one .vti field file: a local --field FILE or ID --artifact NAME"});
+  if (!a.artifact.empty() && a.ids.size() != 1) violations.push_back({"ID", "--artifact reads a file of one run"});
   if (a.view != "vof" && a.ids.empty()) violations.push_back({"ID", "name at least one run"});
   std::optional<results::Curve> reference;
   if (!a.reference.file.empty() && !read_reference(a.reference, violations, &reference.emplace())) reference.reset();
@@ -127,11 +129,18 @@ int run_plot(const Globals& g, PlotArgs a) {
     o.title = a.title;
   };
   if (a.view == "vof") {
-    std::ifstream in(a.field_file, std::ios::binary);
-    if (!in) return report_violations({{"--field", "cannot read " + a.field_file}});
-    std::ostringstream text;
-    text << in.rdbuf();
-    auto image = results::parse_vti(text.str(), "--field", v);
+    std::string text;
+    if (!a.artifact.empty()) {
+      Connection conn = connect(g);
+      if (CallError e = fetch_artifact(conn, a.ids.front(), a.artifact, &text); !e.ok()) return report(e);
+    } else {
+      std::ifstream in(a.field_file, std::ios::binary);
+      if (!in) return report_violations({{"--field", "cannot read " + a.field_file}});
+      std::ostringstream s;
+      s << in.rdbuf();
+      text = s.str();
+    }
+    auto image = results::parse_vti(text, a.artifact.empty() ? "--field" : "--artifact", v);
     if (image) {
       results::VofSliceOptions o;
       size(o);
@@ -179,7 +188,8 @@ void add_plot_command(CLI::App& app, const Globals& g, int& exit_code) {
   cmd->add_option("--view", a->view, "auto, line, map (sweep), shapes (swim), surface (slosh probes), vof (--field)")
       ->check(CLI::IsMember({"auto", "line", "map", "shapes", "surface", "vof"}));
   cmd->add_option("--times", a->times, "times of beam shapes or surface profiles, s, comma-separated")->delimiter(',');
-  cmd->add_option("--field", a->field_file, "a slosh field file (.vti) for --view vof");
+  cmd->add_option("--field", a->field_file, "a local slosh field file (.vti) for --view vof");
+  cmd->add_option("--artifact", a->artifact, "a field file of run ID for --view vof (names: fsdyn artifacts ID)");
   cmd->add_option("--array", a->array, "cell array of --field to draw (default volume_fraction)");
   cmd->add_option("--layer", a->layer, "z layer of a 3-D --field (default: the middle)");
   cmd->add_option("--reference", a->reference.file, "CSV of measured or published points, overlaid as markers");

@@ -68,6 +68,13 @@ void add_rig_command(CLI::App& app, const Globals& g, int& exit_code);
 void add_plot_command(CLI::App& app, const Globals& g, int& exit_code);
 void add_compare_command(CLI::App& app, const Globals& g, int& exit_code);
 void add_export_command(CLI::App& app, const Globals& g, int& exit_code);
+// A run's field files (cmd_artifacts.cc): `fsdyn artifacts`, and the calls plot and export share.
+void add_artifacts_command(CLI::App& app, const Globals& g, int& exit_code);
+CallError fetch_artifact_list(Connection& conn, const std::string& id, fsdyn::v1::ListRunArtifactsResponse* out);
+CallError fetch_artifact(Connection& conn, const std::string& id, const std::string& name, std::string* bytes);
+// Downloads `names` into `dir` (created); the paths written go to *written.
+CallError download_artifacts(Connection& conn, const std::string& id, const std::vector<std::string>& names,
+                             const std::string& dir, std::vector<std::string>* written);
 // GetRun, then ReadTimeHistory of all its channels without decimation.
 CallError fetch_run_data(Connection& conn, const std::string& id, fsdyn::results::RunData* out);
 // The results library's violations under the CLI's flag names (run problems under "ID").

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   add_plot_command(app, g, exit_code);
   add_compare_command(app, g, exit_code);
   add_export_command(app, g, exit_code);
+  add_artifacts_command(app, g, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -46,6 +46,10 @@ class LocalExecutor {
   void shutdown();
   int running_count() const;
   int worker_count() const { return options_.workers; }
+  // <artifact_root>/<run id>: where the run's solver writes its field files; "" when artifacts are off.
+  std::string artifact_dir(const std::string& run_id) const {
+    return options_.artifact_root.empty() ? std::string() : options_.artifact_root + "/" + run_id;
+  }
 
  private:
   void worker_loop(int index);

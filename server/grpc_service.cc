@@ -70,6 +70,14 @@ grpc::Status GrpcRunsService::ReadTimeHistory(grpc::ServerContext* c, const fsdy
 grpc::Status GrpcRunsService::ListExamples(grpc::ServerContext* c, const fsdyn::v1::ListExamplesRequest* r, fsdyn::v1::ListExamplesResponse* o) {
   return answer(c, token_, o, [&] { return service_.list_examples(*r); });
 }
+grpc::Status GrpcRunsService::ListRunArtifacts(grpc::ServerContext* c, const fsdyn::v1::ListRunArtifactsRequest* r,
+                                               fsdyn::v1::ListRunArtifactsResponse* o) {
+  return answer(c, token_, o, [&] { return service_.list_run_artifacts(*r); });
+}
+grpc::Status GrpcRunsService::ReadRunArtifact(grpc::ServerContext* c, const fsdyn::v1::ReadRunArtifactRequest* r,
+                                              fsdyn::v1::RunArtifact* o) {
+  return answer(c, token_, o, [&] { return service_.read_run_artifact(*r); });
+}
 grpc::Status GrpcAnalysisService::AnalyzeRigStability(grpc::ServerContext* c, const fsdyn::v1::AnalyzeRigStabilityRequest* r,
                                                       fsdyn::v1::RigStabilityReport* o) {
   return answer(c, token_, o, [&] { return service_.analyze_rig_stability(*r); });

@@ -28,6 +28,8 @@ class GrpcRunsService final : public fsdyn::v1::Runs::Service {
                                 grpc::ServerWriter<fsdyn::v1::ResultChunk>*) override;
   grpc::Status ReadTimeHistory(grpc::ServerContext*, const fsdyn::v1::ReadTimeHistoryRequest*, fsdyn::v1::TimeHistory*) override;
   grpc::Status ListExamples(grpc::ServerContext*, const fsdyn::v1::ListExamplesRequest*, fsdyn::v1::ListExamplesResponse*) override;
+  grpc::Status ListRunArtifacts(grpc::ServerContext*, const fsdyn::v1::ListRunArtifactsRequest*, fsdyn::v1::ListRunArtifactsResponse*) override;
+  grpc::Status ReadRunArtifact(grpc::ServerContext*, const fsdyn::v1::ReadRunArtifactRequest*, fsdyn::v1::RunArtifact*) override;
 
  private:
   RunService& service_;

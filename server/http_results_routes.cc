@@ -1,5 +1,6 @@
 #include "server/http_results_routes.h"
 
+#include <google/protobuf/util/json_util.h>
 #include <httplib.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "results/render.h"
 #include "results/run_data.h"
 #include "results/view.h"
+#include "results/vof_slice.h"
 #include "server/run_service.h"
 
 namespace fsdyn::server {
@@ -77,11 +79,43 @@ std::vector<FieldViolation> query_names(const FieldViolations& v) {
   return out;
 }
 
+// The volume-fraction slice of one of the run's field files (?view=vof&artifact=NAME[&array=A][&layer=K]).
+void send_vof_slice(RunService& service, const httplib::Request& req, httplib::Response& res, results::ImageFormat format) {
+  std::vector<FieldViolation> bad;
+  results::VofSliceOptions o;
+  int_param(req, "width", &o.width, bad);
+  int_param(req, "height", &o.height, bad);
+  int_param(req, "layer", &o.k, bad);
+  o.title = req.get_param_value("title");
+  if (req.has_param("array")) o.array = req.get_param_value("array");
+  if (!req.has_param("artifact")) bad.push_back({"artifact", "the vof view draws a field file: name one from /artifacts"});
+  if (!bad.empty()) return send_error(res, ApiError::invalid_argument("bad query parameters", bad));
+  fsdyn::v1::ReadRunArtifactRequest a;
+  a.set_id(req.matches[1]);
+  a.set_name(req.get_param_value("artifact"));
+  auto file = service.read_run_artifact(a);
+  if (!file.ok()) return send_error(res, file.error());
+  FieldViolations v;
+  std::optional<results::Figure> figure;
+  if (auto image = results::parse_vti(file.value().content(), "artifact", v)) figure = results::vof_slice(*image, o, v);
+  if (!figure) return send_error(res, ApiError::invalid_argument("cannot draw this slice", query_names(v)));
+  res.set_content(results::render(*figure, format), results::mime_type(format));
+}
+
+std::string message_json(const google::protobuf::Message& m) {
+  google::protobuf::util::JsonPrintOptions o;
+  o.always_print_primitive_fields = true;
+  std::string out;
+  (void)google::protobuf::util::MessageToJsonString(m, &out, o);
+  return out;
+}
+
 }  // namespace
 
 void install_results_routes(httplib::Server& s, RunService& service) {
   s.Get(R"(/v1/runs/([^/:]+)/plot\.(svg|png|pdf))", [&service](const httplib::Request& req, httplib::Response& res) {
     const auto format = results::image_format_of(req.matches[2]);
+    if (req.get_param_value("view") == "vof") return send_vof_slice(service, req, res, *format);
     results::ViewRequest r;
     std::vector<FieldViolation> bad;
     r.channels = split_list(req.get_param_value("channels"));
@@ -112,6 +146,23 @@ void install_results_routes(httplib::Server& s, RunService& service) {
     const auto figure = results::make_view(runs, r, v);
     if (!figure) return send_error(res, ApiError::invalid_argument("cannot draw this plot", query_names(v)));
     res.set_content(results::render(*figure, *format), results::mime_type(*format));
+  });
+  s.Get(R"(/v1/runs/([^/:]+)/artifacts)", [&service](const httplib::Request& req, httplib::Response& res) {
+    fsdyn::v1::ListRunArtifactsRequest r;
+    r.set_id(req.matches[1]);
+    auto list = service.list_run_artifacts(r);
+    if (!list.ok()) return send_error(res, list.error());
+    res.set_content(message_json(list.value()), "application/json");
+  });
+  // Raw bytes (not the base64 of the JSON mapping): a .vti or .pvd that ParaView opens as downloaded.
+  s.Get(R"(/v1/runs/([^/:]+)/artifacts/([^/]+))", [&service](const httplib::Request& req, httplib::Response& res) {
+    fsdyn::v1::ReadRunArtifactRequest r;
+    r.set_id(req.matches[1]);
+    r.set_name(req.matches[2]);
+    auto file = service.read_run_artifact(r);
+    if (!file.ok()) return send_error(res, file.error());
+    res.set_header("Content-Disposition", "attachment; filename=\"" + file.value().name() + "\"");
+    res.set_content(std::move(*file.value().mutable_content()), "application/octet-stream");
   });
   s.Get(R"(/v1/runs/([^/:]+)/export\.(h5|csv))", [&service](const httplib::Request& req, httplib::Response& res) {
     results::RunData run;

@@ -3,7 +3,10 @@
 //   GET /v1/runs/{id}/plot.svg|png|pdf   ?channels=a,b &x=CH &runs=ID2,ID3 (overlaid) &view=auto|line|map|
 //                                        shapes|surface &times=t1,t2 &width=W &height=H &title=T
 //                                        &t_scale=S &scale=S
+//                                        view=vof &artifact=NAME &array=A &layer=K: a field file's slice
 //   GET /v1/runs/{id}/export.h5|csv      the run as HDF5 (results/hdf5_export.h) or wide CSV
+//   GET /v1/runs/{id}/artifacts          ListRunArtifacts as JSON
+//   GET /v1/runs/{id}/artifacts/{name}   ReadRunArtifact as raw bytes (a .vti/.pvd ParaView opens)
 // Data come through RunService's public API (get_run, read_time_history), so authentication and owner
 // scoping are those of every other route. Line plots read at most 4 points per pixel column (the server's
 // min/max decimation keeps peaks); other views and exports read every sample.

@@ -11,6 +11,7 @@
 #include "server/caller.h"
 #include "server/decimate.h"
 #include "server/page_token.h"
+#include "server/run_artifacts.h"
 #include "server/run_convert.h"
 #include "server/run_filter.h"
 #include "server/spec_checks.h"
@@ -296,7 +297,21 @@ ApiResult<fsdyn::v1::DeleteRunResponse> RunService::delete_run(const fsdyn::v1::
   if (st.code == storage::Status::Code::kFailedPrecondition)
     return ApiError::failed_precondition("run " + id + " is running; cancel it first", "RUN_IS_RUNNING");
   if (!st.ok()) return ApiError::internal(st.message);
+  remove_artifact_files(executor_.artifact_dir(id));  // best effort: the run's record is gone either way
   return fsdyn::v1::DeleteRunResponse{};
+}
+
+ApiResult<fsdyn::v1::ListRunArtifactsResponse> RunService::list_run_artifacts(
+    const fsdyn::v1::ListRunArtifactsRequest& request) {
+  const std::string id = run_id_of(request.id());
+  if (!store_.get_run(id)) return ApiError::not_found(id);
+  return list_artifact_files(executor_.artifact_dir(id));
+}
+
+ApiResult<fsdyn::v1::RunArtifact> RunService::read_run_artifact(const fsdyn::v1::ReadRunArtifactRequest& request) {
+  const std::string id = run_id_of(request.id());
+  if (!store_.get_run(id)) return ApiError::not_found(id);
+  return read_artifact_file(executor_.artifact_dir(id), request.name(), limits_.max_artifact_bytes);
 }
 
 ApiResult<fsdyn::v1::Run> RunService::wait_run(const fsdyn::v1::WaitRunRequest& request, std::chrono::steady_clock::time_point deadline) {

@@ -29,6 +29,7 @@ struct ServerLimits {
   double max_samples = 2e9;              // stored samples (rows x channels) of one run
   double max_memory_bytes = 8e9;         // estimated solver memory of one run
   int64_t max_history_points = 50000000; // samples in one ReadTimeHistory response
+  int64_t max_artifact_bytes = 256 << 20; // one ReadRunArtifact answer
   std::chrono::milliseconds max_wall_time{std::chrono::hours(24)};
   // Per user and per client (docs/operations.md "Limits"); 0 = no limit.
   int64_t max_queued_per_user = 0;       // a user's QUEUED runs; over it CreateRun gets 429
@@ -73,6 +74,9 @@ class RunService {
   // Streams open now, over all clients (for /metrics and the leak tests).
   int64_t open_streams() const;
   ApiResult<fsdyn::v1::TimeHistory> read_time_history(const fsdyn::v1::ReadTimeHistoryRequest& request);
+  // The run's field files (server/run_artifacts.h), after the same owner check as get_run.
+  ApiResult<fsdyn::v1::ListRunArtifactsResponse> list_run_artifacts(const fsdyn::v1::ListRunArtifactsRequest& request);
+  ApiResult<fsdyn::v1::RunArtifact> read_run_artifact(const fsdyn::v1::ReadRunArtifactRequest& request);
   ApiResult<fsdyn::v1::ListExamplesResponse> list_examples(const fsdyn::v1::ListExamplesRequest& request);
   ApiResult<fsdyn::v1::RigStabilityReport> analyze_rig_stability(const fsdyn::v1::AnalyzeRigStabilityRequest& request);
 

@@ -50,7 +50,9 @@ class HttpRoutesTest : public ::testing::Test {
     }
     w->flush(true);
     ASSERT_TRUE(store_->finish_run("syn1", storage::RunState::kSucceeded, {}, "").ok());
-    executor_ = std::make_unique<server::LocalExecutor>(*store_, server::ExecutorOptions{});  // never started
+    server::ExecutorOptions eo;
+    eo.artifact_root = (dir_ / "artifacts").string();
+    executor_ = std::make_unique<server::LocalExecutor>(*store_, eo);  // never started
     service_ = std::make_unique<server::RunService>(*store_, *executor_, server::ServerLimits{});
     gateway_ = std::make_unique<server::HttpGateway>(*service_, *executor_, server::HttpOptions{});
     port_ = gateway_->bind();
@@ -156,6 +158,51 @@ TEST_F(HttpRoutesTest, BadParametersAre400WithFieldViolations) {
   res = get("/v1/runs/syn1/plot.png");  // a rig run has no default picture
   ASSERT_TRUE(res);
   EXPECT_EQ(res->status, 400);
+}
+
+// The run's field files over HTTP: listed as JSON, served byte for byte, and drawn by the vof view (a 4 x 2
+// cell image, liquid in the left half, in the format of solvers/slosh/vtk_writer.cc).
+TEST_F(HttpRoutesTest, ArtifactsListedDownloadedAndDrawnAsAVofSlice) {
+  const std::string vti =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "<ImageData WholeExtent=\"0 4 0 2 0 0\" Origin=\"0 0 0\" Spacing=\"0.25 0.25 0.25\">\n"
+      "<Piece Extent=\"0 4 0 2 0 0\">\n<CellData Scalars=\"volume_fraction\">\n"
+      "<DataArray type=\"Float64\" Name=\"volume_fraction\" format=\"ascii\">\n1 1 0 0 1 1 0 0 \n</DataArray>\n"
+      "</CellData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
+  std::filesystem::create_directories(dir_ / "artifacts" / "syn1");
+  { std::ofstream(dir_ / "artifacts" / "syn1" / "fields_0000.vti", std::ios::binary) << vti; }
+
+  auto list = get("/v1/runs/syn1/artifacts");
+  ASSERT_TRUE(list);
+  ASSERT_EQ(list->status, 200) << list->body;
+  EXPECT_NE(list->body.find("\"fields_0000.vti\""), std::string::npos) << list->body;
+  EXPECT_NE(list->body.find("\"sizeBytes\":\"" + std::to_string(vti.size()) + "\""), std::string::npos) << list->body;
+
+  auto file = get("/v1/runs/syn1/artifacts/fields_0000.vti");
+  ASSERT_TRUE(file);
+  ASSERT_EQ(file->status, 200);
+  EXPECT_EQ(file->body, vti);
+  auto escape = get("/v1/runs/syn1/artifacts/..%2Fruns.db");  // decoded to a path no route matches
+  ASSERT_TRUE(escape);
+  EXPECT_EQ(escape->status, 404) << escape->body;
+  auto dots = get("/v1/runs/syn1/artifacts/..");
+  ASSERT_TRUE(dots);
+  EXPECT_NE(dots->status, 200) << dots->body;
+  auto hidden = get("/v1/runs/syn1/artifacts/..runs.db");
+  ASSERT_TRUE(hidden);
+  EXPECT_EQ(hidden->status, 400) << hidden->body;
+  EXPECT_EQ(get("/v1/runs/nope/artifacts")->status, 404);
+
+  auto png = get("/v1/runs/syn1/plot.png?view=vof&artifact=fields_0000.vti&width=400&height=300");
+  ASSERT_TRUE(png);
+  ASSERT_EQ(png->status, 200) << png->body;
+  testing::PngProbe probe(png->body);
+  ASSERT_TRUE(probe.ok());
+  EXPECT_EQ(probe.width(), 400);
+  auto missing = get("/v1/runs/syn1/plot.png?view=vof");
+  ASSERT_TRUE(missing);
+  EXPECT_EQ(missing->status, 400);
+  EXPECT_NE(missing->body.find("artifact"), std::string::npos);
 }
 
 }  // namespace

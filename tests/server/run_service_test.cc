@@ -4,6 +4,7 @@
 #include "server/run_service.h"
 
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include <google/protobuf/util/json_util.h>
@@ -26,6 +27,7 @@ class RunServiceTest : public ::testing::Test {
     ASSERT_TRUE(store_) << st.message;
     ExecutorOptions eo;
     eo.workers = 1;
+    eo.artifact_root = (dir_ / "artifacts").string();
     executor_ = std::make_unique<LocalExecutor>(*store_, eo);
     service_ = std::make_unique<RunService>(*store_, *executor_, limits_);
   }
@@ -227,6 +229,57 @@ TEST_F(RunServiceTest, PagesCoverEveryRunOnceAndTokensAreBound) {
   auto first = service_->list_runs([] { fsdyn::v1::ListRunsRequest r; r.set_page_size(3); return r; }());
   l.set_page_token(first.value().next_page_token());  // made for no filter
   EXPECT_FALSE(service_->list_runs(l).ok());
+}
+
+// ListRunArtifacts / ReadRunArtifact serve the files in <artifact root>/<run id> byte for byte, refuse names
+// that leave the folder, and DeleteRun removes the folder with the run.
+TEST_F(RunServiceTest, ArtifactsListedReadExactlyConfinedToTheRunAndDeletedWithIt) {
+  fsdyn::v1::CreateRunRequest req;
+  req.set_example("rig/seed_nominal");
+  auto created = service_->create_run(req);
+  ASSERT_TRUE(created.ok()) << created.error().message;
+  const std::string id = created.value().id();
+  executor_->start();
+  EXPECT_EQ(wait(id).state(), fsdyn::v1::Run::SUCCEEDED);
+  const auto folder = dir_ / "artifacts" / id;
+  std::filesystem::create_directories(folder / "sub");
+  const std::string bytes("<VTKFile>\0\xff binary-safe</VTKFile>", 34);
+  { std::ofstream(folder / "fields_0001.vti", std::ios::binary) << bytes; }
+  { std::ofstream(folder / "fields.pvd") << "<Collection/>"; }
+  std::ofstream(dir_ / "secret.txt") << "outside";
+
+  fsdyn::v1::ListRunArtifactsRequest l;
+  l.set_id("runs/" + id);
+  auto list = service_->list_run_artifacts(l);
+  ASSERT_TRUE(list.ok()) << list.error().message;
+  ASSERT_EQ(list.value().artifacts_size(), 2);  // files only, by name: the sub-folder is not one
+  EXPECT_EQ(list.value().artifacts(0).name(), "fields.pvd");
+  EXPECT_EQ(list.value().artifacts(1).name(), "fields_0001.vti");
+  EXPECT_EQ(list.value().artifacts(1).size_bytes(), 34);
+
+  fsdyn::v1::ReadRunArtifactRequest r;
+  r.set_id(id);
+  r.set_name("fields_0001.vti");
+  auto file = service_->read_run_artifact(r);
+  ASSERT_TRUE(file.ok()) << file.error().message;
+  EXPECT_EQ(file.value().content(), bytes);
+  for (const char* bad : {"../secret.txt", "..", "sub/x", "", "sub"}) {
+    r.set_name(bad);
+    auto refused = service_->read_run_artifact(r);
+    ASSERT_FALSE(refused.ok()) << bad;
+    EXPECT_EQ(refused.error().code, grpc::StatusCode::INVALID_ARGUMENT) << bad;
+    EXPECT_EQ(refused.error().field_violations.at(0).field, "name") << bad;
+  }
+  r.set_name("absent.vti");
+  EXPECT_EQ(service_->read_run_artifact(r).error().code, grpc::StatusCode::NOT_FOUND);
+  l.set_id("no-such-run");
+  EXPECT_EQ(service_->list_run_artifacts(l).error().code, grpc::StatusCode::NOT_FOUND);
+
+  fsdyn::v1::DeleteRunRequest d;
+  d.set_id(id);
+  ASSERT_TRUE(service_->delete_run(d).ok());
+  EXPECT_FALSE(std::filesystem::exists(folder));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "secret.txt"));
 }
 #endif
 
