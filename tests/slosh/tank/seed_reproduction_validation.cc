@@ -83,7 +83,7 @@ TEST(SeedReproduction, RH2LowViscosityDampsSlowerThanRH1) {
   // The spec's 2.5-6 x is the seed's coarse-grid ratio; refined, H1 settles sooner and H2 later (ratio 4.2 at
   // 8 cells per radius, 14.8 at 16: docs/slosh_tanks.md, decision R-H2), so only the lower bound is checked.
   EXPECT_GE(tk / tg, 2.5);
-  EXPECT_LT(k->max_volume_error(), 1e-4);
+  EXPECT_LT(k->max_volume_error(), 1e-8);
 }
 
 // R-H3: gradual spin-up (the half-cosine ramp over tau 0..5): monotone rise, overshoot <= 0.003 R, final
@@ -125,7 +125,7 @@ TEST(SeedReproduction, RH5CappedOrbitalReachesTheOffsetParaboloid) {
   EXPECT_NEAR(r->final_value("h_inside.inboard"), r->steady("inboard"), 0.003);
   EXPECT_NEAR(r->final_value("h_inside.outboard"), r->steady("outboard"), 0.003);
   EXPECT_LT(std::max(t_in, t_out) * omega, 7.2 + 2);
-  EXPECT_LT(r->max_volume_error(), 1e-4);
+  EXPECT_LT(r->max_volume_error(), 1e-8);
 }
 
 // R-I1 / A5: strong orbital field (Omega^2 R / g = 2.84): the surface climbs almost to the top outboard and
@@ -141,8 +141,8 @@ TEST(SeedReproduction, RI1StrongOrbitalFieldClimbsNearlyToThePoles) {
   EXPECT_NEAR(r->final_value("h_wall.outboard"), 0.9729, 0.02);
   EXPECT_NEAR(r->final_value("h_inside.inboard"), r->steady("inboard"), 0.01);
   EXPECT_NEAR(r->final_value("h_inside.outboard"), r->steady("outboard"), 0.01);
-  // Clipping of c at the nearly vertical surface in cut cells loses volume (docs/slosh_tanks.md): 1.5e-3 here.
-  EXPECT_LT(r->max_volume_error(), 3e-3);
+  // Volume (spec A2, 1e-8): 1.5e-3 was lost by clipping in cut cells before the VOF cut-cell fix; 4.1e-12 now.
+  EXPECT_LT(r->max_volume_error(), 1e-8);
 }
 
 // R-I2 / R-I3 (A4 rig case): the seed's gradual orbital spin-ups to 30 and 60 rpm, the ramp of spec 7.4
@@ -170,7 +170,7 @@ TEST(SeedReproduction, RI2AndRI3GradualOrbitalSpinUps) {
     // The surface lags the speed transient (spec 5.4) but follows it within the ramp.
     EXPECT_GT(t_half, 1.75) << rpm;
     EXPECT_LT(t_half, 2.5) << rpm;
-    EXPECT_LT(r->max_volume_error(), 1e-4) << rpm;
+    EXPECT_LT(r->max_volume_error(), 1e-8) << rpm;
   }
 }
 
@@ -220,7 +220,7 @@ TEST(SeedReproduction, A7ZeroGravitySpinFormsTheCoaxialCylinder) {
               mean, spread, rays, reference, ke, solver.diagnostics().volume_error);
   EXPECT_NEAR(mean, reference, 0.01);
   EXPECT_LT(spread, 0.01);
-  EXPECT_LT(std::abs(solver.diagnostics().volume_error), 1e-4);
+  EXPECT_LT(std::abs(solver.diagnostics().volume_error), 1e-8);
 }
 
 }  // namespace
