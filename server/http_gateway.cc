@@ -8,6 +8,7 @@
 #include <httplib.h>
 
 #include "server/http_results_routes.h"
+#include "server/http_util.h"
 #include "server/openapi_document.h"
 
 namespace fsdyn::server {
@@ -23,11 +24,6 @@ std::string to_json(const google::protobuf::Message& m) {
   std::string out;
   (void)google::protobuf::util::MessageToJsonString(m, &out, o);
   return out;
-}
-
-void send_error(httplib::Response& res, const ApiError& e) {
-  res.status = e.http_status_override ? e.http_status_override : http_status_for(e.code);
-  res.set_content(to_http_json(e), "application/json");
 }
 
 template <typename T>
@@ -65,15 +61,6 @@ bool parse_double(const std::string& s, double* out) {
   if (*end != '\0' || !std::isfinite(v)) return false;
   *out = v;
   return true;
-}
-
-std::vector<std::string> split_csv(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  std::istringstream in(s);
-  while (std::getline(in, cur, ','))
-    if (!cur.empty()) out.push_back(cur);
-  return out;
 }
 
 std::string format_number(double v) {

@@ -12,25 +12,12 @@
 #include "results/run_data.h"
 #include "results/view.h"
 #include "results/vof_slice.h"
+#include "server/http_util.h"
 #include "server/run_service.h"
 
 namespace fsdyn::server {
 
 namespace {
-
-void send_error(httplib::Response& res, const ApiError& e) {
-  res.status = e.http_status_override ? e.http_status_override : http_status_for(e.code);
-  res.set_content(to_http_json(e), "application/json");
-}
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  std::istringstream in(s);
-  while (std::getline(in, cur, ','))
-    if (!cur.empty()) out.push_back(cur);
-  return out;
-}
 
 // A finite number query parameter, or a violation named after it.
 void number_param(const httplib::Request& req, const char* name, double* out, std::vector<FieldViolation>& bad) {
@@ -118,11 +105,11 @@ void install_results_routes(httplib::Server& s, RunService& service) {
     if (req.get_param_value("view") == "vof") return send_vof_slice(service, req, res, *format);
     results::ViewRequest r;
     std::vector<FieldViolation> bad;
-    r.channels = split_list(req.get_param_value("channels"));
+    r.channels = split_csv(req.get_param_value("channels"));
     r.x_channel = req.get_param_value("x");
     if (req.has_param("view")) r.view = req.get_param_value("view");
     r.title = req.get_param_value("title");
-    for (const auto& t : split_list(req.get_param_value("times"))) {
+    for (const auto& t : split_csv(req.get_param_value("times"))) {
       char* end = nullptr;
       const double v = std::strtod(t.c_str(), &end);
       if (*end != '\0' || !std::isfinite(v)) bad.push_back({"times", "must be finite numbers, got \"" + t + "\""});
@@ -133,7 +120,7 @@ void install_results_routes(httplib::Server& s, RunService& service) {
     int_param(req, "width", &r.width, bad);
     int_param(req, "height", &r.height, bad);
     std::vector<std::string> ids = {req.matches[1]};
-    for (const auto& id : split_list(req.get_param_value("runs"))) ids.push_back(id);
+    for (const auto& id : split_csv(req.get_param_value("runs"))) ids.push_back(id);
     if (ids.size() > 16) bad.push_back({"runs", "at most 15 further runs in one plot"});
     if (!bad.empty()) return send_error(res, ApiError::invalid_argument("bad query parameters", bad));
     // Line plots need no more than a few points per pixel column; other views read every sample.

@@ -1,0 +1,31 @@
+// What the HTTP routes of the gateway (http_gateway.cc) and of results (http_results_routes.cc) share: the
+// error answer (AIP-193 JSON with the status matching the gRPC code, docs/api.md "Errors") and the
+// comma-separated query lists (channels=a,b).
+#pragma once
+
+#include <httplib.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "server/api_error.h"
+
+namespace fsdyn::server {
+
+inline void send_error(httplib::Response& res, const ApiError& e) {
+  res.status = e.http_status_override ? e.http_status_override : http_status_for(e.code);
+  res.set_content(to_http_json(e), "application/json");
+}
+
+// "a,,b" -> {"a", "b"}: empty items are dropped.
+inline std::vector<std::string> split_csv(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream in(s);
+  while (std::getline(in, cur, ','))
+    if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+}  // namespace fsdyn::server
