@@ -33,6 +33,7 @@ run_case() {
     return 1
   fi
   id=$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["id"])' "$json")
+  last_id=$id
   "$fsdyn" get "$id"
   channels=$(python3 - "$json" "$prefixes" <<'PY'
 import json, sys
@@ -53,6 +54,9 @@ run_case rig/sweep_s3_iyy "max_real_part,verdict"
 # The seed's central sloshing case on a coarse grid (16 cells per radius, ~20 s of CPU): glycerin in a half-full
 # sphere on a 25 cm arm spun up to 60 rpm (run I3); the free surface climbs outboard and falls inboard.
 run_case slosh/seed_i3_coarse "h_inside.outboard,h_inside.inboard"
+echo "-- fsdyn plot $last_id --channels h_inside.outboard,h_inside.inboard -o $demo_dir/i3_heights.svg"
+"$fsdyn" plot "$last_id" --channels h_inside.outboard,h_inside.inboard --title "Seed I3 (coarse): free-surface height at the wall" \
+  -o "$demo_dir/i3_heights.svg"
 echo
 echo "== the same run over HTTP/JSON: curl http://127.0.0.1:$http_port/v1/runs?page_size=5"
 python3 - "$http_port" <<'PY'
