@@ -20,6 +20,7 @@
 //   --interfoam=run) interFoam with a closed lid and with sigma = 0, and prints every front difference.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -197,6 +198,13 @@ int main(int argc, char** argv) {
       threads.push_back(std::atoi(a.c_str()));
   }
   if (threads.empty()) threads = {1, 2};
+  const bool bad_threads = std::any_of(threads.begin(), threads.end(), [](int t) { return t < 1; });
+  if (n < 4 || bad_threads || (interfoam != "run" && interfoam != "recorded" && interfoam != "skip")) {
+    std::fprintf(stderr,
+                 "usage: slosh_dam_break_bench [N (cells per side, >= 4)=160] [threads...=1 2] "
+                 "[--sigma=S] [--cfl=C] [--interfoam=run|recorded|skip] [--interfoam-maxco=M] [--separate]\n");
+    return 2;
+  }
   const double ts = std::sqrt(2 * 9.81 / kA), t_end = 3.0 / ts;
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) > 0)
