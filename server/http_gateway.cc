@@ -16,15 +16,6 @@ namespace fsdyn::server {
 namespace {
 
 using google::protobuf::util::JsonParseOptions;
-using google::protobuf::util::JsonPrintOptions;
-
-std::string to_json(const google::protobuf::Message& m) {
-  JsonPrintOptions o;
-  o.always_print_primitive_fields = true;
-  std::string out;
-  (void)google::protobuf::util::MessageToJsonString(m, &out, o);
-  return out;
-}
 
 template <typename T>
 void send(httplib::Response& res, const ApiResult<T>& r) {

@@ -1,6 +1,5 @@
 #include "server/http_results_routes.h"
 
-#include <google/protobuf/util/json_util.h>
 #include <httplib.h>
 
 #include <cmath>
@@ -89,14 +88,6 @@ void send_vof_slice(RunService& service, const httplib::Request& req, httplib::R
   res.set_content(results::render(*figure, format), results::mime_type(format));
 }
 
-std::string message_json(const google::protobuf::Message& m) {
-  google::protobuf::util::JsonPrintOptions o;
-  o.always_print_primitive_fields = true;
-  std::string out;
-  (void)google::protobuf::util::MessageToJsonString(m, &out, o);
-  return out;
-}
-
 }  // namespace
 
 void install_results_routes(httplib::Server& s, RunService& service) {
@@ -139,7 +130,7 @@ void install_results_routes(httplib::Server& s, RunService& service) {
     r.set_id(req.matches[1]);
     auto list = service.list_run_artifacts(r);
     if (!list.ok()) return send_error(res, list.error());
-    res.set_content(message_json(list.value()), "application/json");
+    res.set_content(to_json(list.value()), "application/json");
   });
   // Raw bytes (not the base64 of the JSON mapping): a .vti or .pvd that ParaView opens as downloaded.
   s.Get(R"(/v1/runs/([^/:]+)/artifacts/([^/]+))", [&service](const httplib::Request& req, httplib::Response& res) {

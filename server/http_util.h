@@ -1,8 +1,10 @@
 // What the HTTP routes of the gateway (http_gateway.cc) and of results (http_results_routes.cc) share: the
-// error answer (AIP-193 JSON with the status matching the gRPC code, docs/api.md "Errors") and the
-// comma-separated query lists (channels=a,b).
+// error answer (AIP-193 JSON with the status matching the gRPC code, docs/api.md "Errors"), message JSON and
+// the comma-separated query lists (channels=a,b).
 #pragma once
 
+#include <google/protobuf/message.h>
+#include <google/protobuf/util/json_util.h>
 #include <httplib.h>
 
 #include <sstream>
@@ -16,6 +18,15 @@ namespace fsdyn::server {
 inline void send_error(httplib::Response& res, const ApiError& e) {
   res.status = e.http_status_override ? e.http_status_override : http_status_for(e.code);
   res.set_content(to_http_json(e), "application/json");
+}
+
+// A message in the protobuf JSON mapping, every primitive field printed (also zeros), as every route answers.
+inline std::string to_json(const google::protobuf::Message& m) {
+  google::protobuf::util::JsonPrintOptions o;
+  o.always_print_primitive_fields = true;
+  std::string out;
+  (void)google::protobuf::util::MessageToJsonString(m, &out, o);
+  return out;
 }
 
 // "a,,b" -> {"a", "b"}: empty items are dropped.
