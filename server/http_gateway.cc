@@ -10,6 +10,7 @@
 #include "server/http_results_routes.h"
 #include "server/http_util.h"
 #include "server/openapi_document.h"
+#include "server/process_memory.h"
 
 namespace fsdyn::server {
 
@@ -349,6 +350,15 @@ void HttpGateway::install_routes() {
     m += "fsdyn_limit_refusals_total " + std::to_string(c.limit_refusals.load()) + "\n";
     m += "# HELP fsdyn_http_unauthenticated_total HTTP requests refused for a missing or unknown token.\n# TYPE fsdyn_http_unauthenticated_total counter\n";
     m += "fsdyn_http_unauthenticated_total " + std::to_string(c.calls_unauthenticated.load()) + "\n";
+    const ProcessMemory mem = process_memory();
+    m += "# HELP fsdyn_resident_bytes Resident set of the server process.\n# TYPE fsdyn_resident_bytes gauge\n";
+    m += "fsdyn_resident_bytes " + std::to_string(mem.resident_bytes) + "\n";
+    m += "# HELP fsdyn_heap_in_use_bytes Heap allocated and not freed (all malloc arenas).\n# TYPE fsdyn_heap_in_use_bytes gauge\n";
+    m += "fsdyn_heap_in_use_bytes " + std::to_string(mem.heap_in_use_bytes) + "\n";
+    m += "# HELP fsdyn_heap_free_bytes Heap freed but kept mapped by the allocator for reuse.\n# TYPE fsdyn_heap_free_bytes gauge\n";
+    m += "fsdyn_heap_free_bytes " + std::to_string(mem.heap_free_bytes) + "\n";
+    m += "# HELP fsdyn_sqlite_memory_bytes Heap held by SQLite (page caches, statements), part of heap in use.\n# TYPE fsdyn_sqlite_memory_bytes gauge\n";
+    m += "fsdyn_sqlite_memory_bytes " + std::to_string(storage::sqlite_memory_bytes()) + "\n";
     res.set_content(m, "text/plain; version=0.0.4");
   });
 }

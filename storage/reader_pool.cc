@@ -1,13 +1,18 @@
 #include "storage/reader_pool.h"
 
+#include <algorithm>
+
 namespace fsdyn::storage::detail {
 
 ReaderPool::Lease::~Lease() {
-  if (db_) pool_->give_back(std::move(db_));
+  if (db_)
+    pool_->give_back(std::move(db_));
 }
 
-ReaderPool::ReaderPool(std::string path, std::chrono::milliseconds busy_timeout)
-    : path_(std::move(path)), busy_timeout_(busy_timeout) {}
+ReaderPool::ReaderPool(std::string path, std::chrono::milliseconds busy_timeout,
+                       int max_idle)
+    : path_(std::move(path)), busy_timeout_(busy_timeout),
+      max_idle_(static_cast<size_t>(std::max(max_idle, 0))) {}
 
 ReaderPool::Lease ReaderPool::lease() {
   {
@@ -20,15 +25,29 @@ ReaderPool::Lease ReaderPool::lease() {
   }
   auto db = std::make_unique<Db>(path_, false);
   sqlite3_busy_timeout(db->raw(), static_cast<int>(busy_timeout_.count()));
-  // A small page cache: readers mostly stream chunk blobs once (their pages are not reused), and every fresh
-  // cache page costs page faults; the hot b-tree interior pages fit easily in 4 MiB.
-  db->exec("PRAGMA query_only = ON; PRAGMA foreign_keys = ON; PRAGMA cache_size = -4096");
+  // A small page cache: readers mostly stream chunk blobs once (their pages are
+  // not reused), and every fresh cache page costs page faults; the hot b-tree
+  // interior pages fit easily in 2 MiB.
+  db->exec("PRAGMA query_only = ON; PRAGMA foreign_keys = ON; PRAGMA "
+           "cache_size = -2048");
   return Lease(this, std::move(db));
 }
 
-void ReaderPool::give_back(std::unique_ptr<Db> db) {
+size_t ReaderPool::idle_connections() {
   std::lock_guard lock(mu_);
-  idle_.push_back(std::move(db));
+  return idle_.size();
 }
 
-}  // namespace fsdyn::storage::detail
+void ReaderPool::give_back(std::unique_ptr<Db> db) {
+  {
+    std::lock_guard lock(mu_);
+    if (idle_.size() < max_idle_) {
+      idle_.push_back(std::move(db));
+      return;
+    }
+  }
+  db.reset(); // beyond the idle bound: closed outside the lock (closing frees
+              // its page cache)
+}
+
+} // namespace fsdyn::storage::detail

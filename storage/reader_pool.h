@@ -1,9 +1,12 @@
-// A ReaderPool hands out read connections to the store's database, one per concurrent reader thread,
-// reusing idle ones (DESIGN.md "Storage": readers use their own connections with busy_timeout).
+// A ReaderPool hands out read connections to the store's database, one per
+// concurrent reader thread, reusing idle ones (DESIGN.md "Storage": readers use
+// their own connections with busy_timeout).
 //
-// Invariants: a leased connection is used by one thread until the lease ends; each connection has
-// query_only set, so a reader can never write. The pool grows to the peak number of concurrent readers.
-// Thread safety: lease() from any thread.
+// Invariants: a leased connection is used by one thread until the lease ends;
+// each connection has query_only set, so a reader can never write. At most
+// max_idle connections are kept when idle: a lease beyond them opens a
+// connection that is closed when it ends, so the pool's page caches stay
+// bounded. Thread safety: lease() from any thread.
 #pragma once
 
 #include <chrono>
@@ -17,31 +20,36 @@
 namespace fsdyn::storage::detail {
 
 class ReaderPool {
- public:
+public:
   class Lease {
-   public:
-    Lease(ReaderPool* pool, std::unique_ptr<Db> db) : pool_(pool), db_(std::move(db)) {}
+  public:
+    Lease(ReaderPool *pool, std::unique_ptr<Db> db)
+        : pool_(pool), db_(std::move(db)) {}
     ~Lease();
-    Lease(Lease&&) = default;
-    Db& operator*() { return *db_; }
-    Db* operator->() { return db_.get(); }
+    Lease(Lease &&) = default;
+    Db &operator*() { return *db_; }
+    Db *operator->() { return db_.get(); }
 
-   private:
-    ReaderPool* pool_;
+  private:
+    ReaderPool *pool_;
     std::unique_ptr<Db> db_;
   };
 
-  ReaderPool(std::string path, std::chrono::milliseconds busy_timeout);
+  ReaderPool(std::string path, std::chrono::milliseconds busy_timeout,
+             int max_idle);
   // Throws SqlError if a new connection cannot be opened.
   Lease lease();
+  // Connections open and idle now (at most max_idle).
+  size_t idle_connections();
 
- private:
+private:
   void give_back(std::unique_ptr<Db> db);
 
   const std::string path_;
   const std::chrono::milliseconds busy_timeout_;
+  const size_t max_idle_;
   std::mutex mu_;
   std::vector<std::unique_ptr<Db>> idle_;
 };
 
-}  // namespace fsdyn::storage::detail
+} // namespace fsdyn::storage::detail

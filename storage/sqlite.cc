@@ -137,3 +137,9 @@ ReadTransaction::~ReadTransaction() {
 }
 
 }  // namespace fsdyn::storage::detail
+
+namespace fsdyn::storage {
+
+int64_t sqlite_memory_bytes() { return sqlite3_memory_used(); }
+
+}  // namespace fsdyn::storage

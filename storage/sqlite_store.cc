@@ -38,6 +38,7 @@ Status validate_options(const std::string& path, const StoreOptions& o) {
   if (o.busy_timeout.count() < 0) add("options.busy_timeout: must be >= 0 ms");
   if (o.max_queued_bytes <= 0) add("options.max_queued_bytes: must be > 0");
   if (o.max_bytes < 0) add("options.max_bytes: must be >= 0");
+  if (o.max_idle_readers < 0) add("options.max_idle_readers: must be >= 0");
   return problems.empty() ? Status::Ok() : Status::InvalidArgument(problems);
 }
 
@@ -97,9 +98,12 @@ std::unique_ptr<Store> SqliteStore::open(const std::string& path, const StoreOpt
       st = Status::Internal("database " + path + ": cannot switch to WAL (journal_mode is " + mode + ")");
       return nullptr;
     }
+    // An 8 MiB page cache: the writer mostly appends chunk blobs that are never read back through it, so a
+    // bigger cache fills with cold blob pages and only raises resident memory (issue 8); the b-tree interior
+    // and index pages it does reuse fit easily.
     db->exec(
         "PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON; PRAGMA temp_store = MEMORY; "
-        "PRAGMA cache_size = -32768");
+        "PRAGMA cache_size = -8192");
     st = migrate(*db);
     if (!st.ok()) return nullptr;
     if (options.max_bytes > 0) {
@@ -134,7 +138,7 @@ SqliteStore::SqliteStore(std::string path, const StoreOptions& options, std::uni
           std::move(writer),
           WriteQueue::Options{options.max_queued_bytes,
                               std::max(std::chrono::milliseconds(1), options.flush_interval / 2), 4096, 32 << 20})),
-      readers_(path_, options.busy_timeout) {}
+      readers_(path_, options.busy_timeout, options.max_idle_readers) {}
 
 SqliteStore::~SqliteStore() { close(); }
 

@@ -138,6 +138,10 @@ struct StoreOptions {
   // would grow the file past it fails with ResourceExhausted, as a full disk does; the run whose samples it
   // carried sees it in RunWriter::status() (docs/operations.md "Full disk").
   int64_t max_bytes = 0;
+  // Read connections kept open when idle. More concurrent readers than this get fresh connections that are
+  // closed when their read ends, so SQLite's memory stays bounded (each connection's page cache is up to
+  // 2 MiB) however many streams were open at the peak (issue 8 "resident memory stable").
+  int max_idle_readers = 8;
 };
 
 class RunWriter;
@@ -242,5 +246,10 @@ class RunWriter {
   // full): samples from that chunk on were not stored. Thread-safe.
   virtual Status status() const = 0;
 };
+
+// Bytes SQLite holds on the heap now, over every connection of the process (page caches, prepared
+// statements, schema): sqlite3_memory_used(). For /metrics, so that memory growth can be told apart from the
+// server's own.
+int64_t sqlite_memory_bytes();
 
 }  // namespace fsdyn::storage

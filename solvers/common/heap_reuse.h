@@ -7,9 +7,15 @@
 // the mmap threshold to its maximum (32 MiB on 64-bit) and the trim threshold keeps those blocks in the heap
 // after free: a server that answers big reads repeatedly pays the faults once. The cost is resident memory
 // that stays at its high-water mark (at most `keep_bytes` of free heap per arena).
+//
+// Arenas: glibc gives threads up to 8 arenas per core, and each keeps its own free heap. Under the 50-client
+// load test (issue 8) the free heap kept over gRPC's many threads grew with the number of arenas touched, so
+// the arena count is bounded to the core count (at least 2): the freed blocks are shared and reused sooner.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <thread>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -23,7 +29,9 @@ inline bool keep_large_allocations_mapped(std::size_t keep_bytes = std::size_t{5
   constexpr int kMaxMmapThreshold = 32 << 20;  // glibc's HEAP_MAX_SIZE / 2: larger values are refused
   const bool threshold = mallopt(M_MMAP_THRESHOLD, kMaxMmapThreshold) == 1;
   const bool trim = mallopt(M_TRIM_THRESHOLD, static_cast<int>(keep_bytes)) == 1;
-  return threshold && trim;
+  const int arenas = std::max(2, static_cast<int>(std::thread::hardware_concurrency()));
+  const bool arena_max = mallopt(M_ARENA_MAX, arenas) == 1;
+  return threshold && trim && arena_max;
 #else
   (void)keep_bytes;
   return false;

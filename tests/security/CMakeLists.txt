@@ -28,7 +28,7 @@ target_link_libraries(security_integration_tests PRIVATE fsdyn_security_helpers 
 gtest_discover_tests(security_integration_tests PROPERTIES LABELS integration TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
 add_executable(security_load_test load_test.cc)
-target_link_libraries(security_load_test PRIVATE fsdyn_security_helpers GTest::gtest_main)
+target_link_libraries(security_load_test PRIVATE fsdyn_security_helpers GTest::gtest_main PkgConfig::SEC_HTTPLIB)
 gtest_discover_tests(security_load_test PROPERTIES LABELS load TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 
 # The fuzzers' corpus and regressions, replayed in the normal build (fuzz/CMakeLists.txt).

@@ -2,6 +2,7 @@
 add_executable(fsdyn_storage_tests
   codec_test.cc
   paths_test.cc
+  reader_pool_test.cc
   store_concurrency_test.cc
   store_crash_test.cc
   store_migrations_test.cc
