@@ -214,18 +214,22 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
     rec.id.clear();
     return to_api_run(rec, {});
   }
-  if (store_.queued_count() >= limits_.max_queued) {
+  // A retry (a request_id already used) creates nothing, so the queue limits do not apply to it: it gets the
+  // run it made before (or, for another user's request_id, ALREADY_EXISTS from the insert below).
+  storage::RunQuery same_request;
+  same_request.request_id = rec.request_id;
+  same_request.limit = 0;  // the count only
+  const bool retry = !rec.request_id.empty() && scoped_.base().list_runs(same_request).total > 0;
+  if (!retry && store_.queued_count() >= limits_.max_queued) {
     ++counters_.limit_refusals;
     return ApiError::resource_exhausted("max_queued", "the queue holds " + std::to_string(limits_.max_queued) + " runs, its limit; retry later", 429);
   }
-  if (limits_.max_queued_per_user > 0) {
+  if (!retry && limits_.max_queued_per_user > 0) {
     storage::RunQuery mine;
     mine.owner = owner;
     mine.states = {storage::RunState::kQueued};
     mine.limit = 0;  // the count only
     const int64_t queued = scoped_.base().list_runs(mine).total;
-    // Checked before the insert: a retry (same request_id) of a run that was queued is refused too while the
-    // user is at the limit (docs/operations.md "Limits").
     if (queued >= limits_.max_queued_per_user) {
       ++counters_.limit_refusals;
       return ApiError::resource_exhausted("max_queued_per_user",

@@ -173,6 +173,10 @@ RunPage SqliteStore::list_runs(const RunQuery& q) {
     where += " AND owner = ?";
     params.emplace_back(*q.owner);
   }
+  if (q.request_id) {
+    where += " AND request_id = ?";
+    params.emplace_back(*q.request_id);
+  }
   if (!q.states.empty()) {
     where += " AND state IN (";
     for (size_t i = 0; i < q.states.size(); ++i) {

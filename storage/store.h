@@ -105,6 +105,7 @@ struct Chunk {
 struct RunQuery {
   std::optional<std::string> kind;
   std::optional<std::string> owner;             // runs of this owner only (per-user isolation)
+  std::optional<std::string> request_id;        // the run created with this request_id (at most one)
   std::vector<RunState> states;                 // any of
   std::map<std::string, std::string> labels;    // all must match exactly
   std::optional<Micros> created_after;          // create_time > value

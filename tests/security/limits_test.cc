@@ -36,9 +36,10 @@ fsdyn::v1::Run get(fsdyn::client::Connection& c, const std::string& id) {
   return run;
 }
 
-std::string create(fsdyn::client::Connection& c, const fsdyn::v1::RunSpec& spec) {
+std::string create(fsdyn::client::Connection& c, const fsdyn::v1::RunSpec& spec, const std::string& request_id = "") {
   fsdyn::v1::CreateRunRequest r;
   *r.mutable_spec() = spec;
+  r.set_request_id(request_id);
   fsdyn::v1::Run run;
   auto ctx = c.context();
   const grpc::Status s = c.runs().CreateRun(ctx.get(), r, &run);
@@ -156,7 +157,7 @@ TEST_F(LimitsTest, QueuedRunsPerUserOverGrpcCarryAQuotaFailure) {
   const fsdyn::v1::RunSpec slow = h_->long_spec(ex, 10.0);
   const std::string a1 = create(*alice_, slow);
   ASSERT_EQ(h_->wait_state(a1, fsdyn::v1::Run::RUNNING, 20).state(), fsdyn::v1::Run::RUNNING);
-  const std::string a2 = create(*alice_, slow);  // queued: alice's one allowed
+  const std::string a2 = create(*alice_, slow, "alice-a2");  // queued: alice's one allowed
   fsdyn::v1::CreateRunRequest r;
   *r.mutable_spec() = slow;
   fsdyn::v1::Run run;
@@ -170,6 +171,18 @@ TEST_F(LimitsTest, QueuedRunsPerUserOverGrpcCarryAQuotaFailure) {
   ASSERT_TRUE(res);
   EXPECT_EQ(res->status, 429);
   EXPECT_FALSE(create(*bob_, slow).empty());  // bob's queue is his own
+  // A retry of a2 (its request_id) creates nothing, so the limit does not refuse it: it gets a2 back.
+  EXPECT_EQ(create(*alice_, slow, "alice-a2"), a2);
+  // Bob reusing alice's request_id is refused as in use, not given her run, whatever his queue holds.
+  {
+    fsdyn::v1::CreateRunRequest reuse;
+    *reuse.mutable_spec() = slow;
+    reuse.set_request_id("alice-a2");
+    fsdyn::v1::Run got;
+    auto bctx = bob_->context();
+    EXPECT_EQ(bob_->runs().CreateRun(bctx.get(), reuse, &got).error_code(), grpc::StatusCode::ALREADY_EXISTS);
+    EXPECT_TRUE(got.id().empty());
+  }
   cancel(*alice_, a1);
   cancel(*alice_, a2);
 }
