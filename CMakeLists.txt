@@ -16,7 +16,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-set(FSDYN_ALL_SOLVERS rig flex slosh swim)
+set(FSDYN_ALL_SOLVERS rig flex slosh swim couple)  # couple: flex + slosh FSI, after both
 set(FSDYN_SOLVERS "${FSDYN_ALL_SOLVERS}" CACHE STRING "Solver libraries to build (subset of ${FSDYN_ALL_SOLVERS})")
 option(FSDYN_BUILD_JOBS "Build proto and jobs (the spec -> solver seam)" ON)
 option(FSDYN_BUILD_SERVICE "Build storage, server and client (needs FSDYN_BUILD_JOBS)" ON)

@@ -44,6 +44,26 @@ void validate(const FlexParams& p, FieldViolations& out) {
       if (!t.liquid_centre.allFinite()) out.add(path + ".liquid_centre", "must be finite");
       if (!t.liquid_inertia.allFinite()) out.add(path + ".liquid_inertia", "must be finite");
     }
+    if (t.liquid == LiquidKind::kSlosh) {
+      // Paths follow the proto (FlexLiquid.slosh); each names its rule.
+      const std::string sp = path + ".liquid.slosh";
+      const SloshLiquidSpec& s = t.slosh;
+      if (!p.liquid_factory)
+        out.add(path + ".liquid.model", "SLOSH needs the coupled solver (fsdyn_couple), which this build lacks");
+      if (p.analysis == FlexParams::Analysis::kModal)
+        out.add(path + ".liquid.model", "SLOSH is for time runs only (use FROZEN or PENDULUM for a modal run)");
+      if (!(s.tank_radius > 0 && s.tank_radius <= 10))
+        out.add(sp + ".tank_radius", "must be in (0, 10] m, got " + FieldViolations::format(s.tank_radius));
+      if (!(s.fill_fraction > 0 && s.fill_fraction < 1))
+        out.add(sp + ".fill_fraction", "must be in (0, 1), got " + FieldViolations::format(s.fill_fraction));
+      if (!(s.density > 0 && s.density <= 1e5))
+        out.add(sp + ".density", "must be in (0, 1e5] kg/m^3, got " + FieldViolations::format(s.density));
+      if (!(s.viscosity > 0 && s.viscosity <= 1e3))
+        out.add(sp + ".viscosity", "must be in (0, 1e3] Pa s, got " + FieldViolations::format(s.viscosity));
+      if (s.cells_per_radius < 4 || s.cells_per_radius > 64)
+        out.add(sp + ".cells_per_radius", "must be in [4, 64], got " + std::to_string(s.cells_per_radius));
+      if (!(s.cfl > 0 && s.cfl <= 0.5)) out.add(sp + ".cfl", "must be in (0, 0.5], got " + FieldViolations::format(s.cfl));
+    }
     if (t.liquid == LiquidKind::kPendulum) {
       out.require_positive(path + ".pendulum.mass", t.pendulum.mass);
       if (out.require_positive(path + ".pendulum.length", t.pendulum.length))
@@ -180,16 +200,33 @@ SolverOutcome run_modal(const FlexParams& p, const AssembledModel& am, std::vect
 
 SolverOutcome run(const FlexParams& p, SolverContext& ctx) {
   const auto wall0 = std::chrono::steady_clock::now();
-  std::vector<PreloadMass> preload;
-  for (const auto& t : p.tanks)
-    if (t.liquid != LiquidKind::kNone) {
-      for (const auto& b : p.model.bodies)
-        if (b.name == t.body) preload.push_back({t.body, t.liquid_mass + (t.liquid == LiquidKind::kPendulum ? t.pendulum.mass : 0), b.centre + t.liquid_centre});
+  // Coupled liquids are built first: their mass properties enter the preload like a frozen liquid's.
+  std::vector<std::unique_ptr<LiquidModel>> coupled(p.tanks.size());
+  for (std::size_t i = 0; i < p.tanks.size(); ++i)
+    if (p.tanks[i].liquid == LiquidKind::kSlosh) {
+      std::string error;
+      coupled[i] = p.liquid_factory(p.tanks[i], Vec3(0, 0, -p.model.gravity), error);
+      if (!coupled[i]) return SolverOutcome::diverged("tank '" + p.tanks[i].body + "': " + error, 0, 0);
     }
+  std::vector<PreloadMass> preload;
+  for (std::size_t i = 0; i < p.tanks.size(); ++i) {
+    const TankSpec& t = p.tanks[i];
+    if (t.liquid == LiquidKind::kNone) continue;
+    double m = t.liquid_mass + (t.liquid == LiquidKind::kPendulum ? t.pendulum.mass : 0);
+    Vec3 c = t.liquid_centre;
+    if (coupled[i]) {
+      const LiquidState s = coupled[i]->mass_properties();
+      m = s.mass;
+      c = s.centre;
+    }
+    for (const auto& b : p.model.bodies)
+      if (b.name == t.body) preload.push_back({t.body, m, b.centre + c});
+  }
   const AssembledModel am = assemble(p.model, preload);
   const int n = am.n;
   std::vector<TankRuntime> tanks;
-  for (const auto& t : p.tanks) {
+  for (std::size_t i = 0; i < p.tanks.size(); ++i) {
+    const TankSpec& t = p.tanks[i];
     TankRuntime tr;
     tr.body = am.body_index(t.body);
     tr.name = t.body;
@@ -200,7 +237,9 @@ SolverOutcome run(const FlexParams& p, SolverContext& ctx) {
     fixed.mass = t.liquid == LiquidKind::kNone ? 0 : t.liquid_mass;
     fixed.centre = t.liquid_centre;
     fixed.inertia = t.liquid_inertia;
-    if (t.liquid == LiquidKind::kPendulum)
+    if (coupled[i])
+      tr.liquid = std::move(coupled[i]);
+    else if (t.liquid == LiquidKind::kPendulum)
       tr.liquid = std::make_unique<PendulumLiquid>(t.pendulum, fixed, Vec3(0, 0, -p.model.gravity));
     else
       tr.liquid = std::make_unique<FrozenLiquid>(fixed);
@@ -226,7 +265,9 @@ SolverOutcome run(const FlexParams& p, SolverContext& ctx) {
     ch.push_back({t.name + ".radial", "m", "tank-centre displacement, radial (outward)"});
     ch.push_back({t.name + ".tangential", "m", "tank-centre displacement, tangential (spin direction)"});
     ch.push_back({t.name + ".vertical", "m", "tank-centre displacement, vertical"});
-    for (const auto& [k, v] : t.liquid->outputs()) ch.push_back({t.name + "." + k, "rad", "liquid model output"});
+    for (const auto& [k, v] : t.liquid->outputs())
+      ch.push_back({t.name + "." + k, k.starts_with("liquid_centre") ? "m" : k.starts_with("pendulum") ? "rad" : "1",
+                    "liquid model output"});
   }
   for (const auto& tip : am.tips) {
     ch.push_back({tip.name + ".tip_v", "m", "own tip deflection along local y"});
@@ -351,7 +392,14 @@ SolverOutcome run(const FlexParams& p, SolverContext& ctx) {
       return SolverOutcome::diverged("state left the finite range (elastic coordinate > 10 model sizes or rate > 1e4 rad/s)",
                                      step, it.time());
     }
-    for (auto& t : tanks) t.liquid->advance(kinematics(am, it, t), dt);
+    for (auto& t : tanks) {
+      t.liquid->advance(kinematics(am, it, t), dt);
+      if (const std::string f = t.liquid->failure(); !f.empty()) {
+        emit();
+        finish_summary(it.time());
+        return SolverOutcome::diverged("liquid of tank '" + t.name + "': " + f, step, it.time());
+      }
+    }
     if (it.time() + 1e-9 * dt >= next_out || step == steps) {
       emit();
       next_out += out_dt;

@@ -7,6 +7,8 @@
 // Invariants: none. Thread safety: run() uses only its arguments; concurrent runs are independent.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,7 +20,30 @@
 
 namespace fsdyn::flex {
 
-enum class LiquidKind { kNone, kFrozen, kPendulum };
+// kSlosh: the liquid computed by the sloshing solver (coupled FSI, spec 5.1-5.4), built by
+// FlexParams::liquid_factory (solvers/couple/slosh_liquid.h) so that fsdyn_flex does not depend on it.
+enum class LiquidKind { kNone, kFrozen, kPendulum, kSlosh };
+
+// The sloshing liquid of a spherical tank (kSlosh), plain data for the factory. Spec 5.1-5.4.
+struct SloshLiquidSpec {
+  enum class Coupling {
+    kMassProperties,  // the seed's: mass, centre and inertia as a rigid extra body (spec 5.1, 5.2)
+    kTraction,        // wall pressure and shear force and moment as a load (spec 5.3, recommended)
+  };
+  double tank_radius = 0.0762;   // [m] inner radius of the sphere, (0, 10]
+  double fill_fraction = 0.5;    // [-] liquid volume / tank volume, (0, 1)
+  double density = 1260;         // [kg/m^3] liquid (glycerine, spec 5.4), (0, 1e5]
+  double viscosity = 0.819;      // [Pa s] liquid dynamic viscosity, (0, 1e3]: 1260 x 6.5e-4 m^2/s (spec 5.4)
+  int cells_per_radius = 8;      // [-] cubic cells of R / cells_per_radius, [4, 64]
+  Coupling coupling = Coupling::kMassProperties;
+  double cfl = 0.4;              // [-] advective Courant number of the flow solver, (0, 0.5]
+};
+
+struct TankSpec;
+// Builds the liquid model of a kSlosh tank; gravity_o is the gravity vector in o components at t = 0.
+// Returns null with `error` set when it cannot.
+using LiquidFactory =
+    std::function<std::unique_ptr<LiquidModel>(const TankSpec& tank, const Vec3& gravity_o, std::string& error)>;
 
 struct TankSpec {
   std::string body;                      // a rigid body of the model: the tank, centre = its reference centre
@@ -27,6 +52,7 @@ struct TankSpec {
   Vec3 liquid_centre = Vec3::Zero();     // [m] relative to the tank centre
   Mat3 liquid_inertia = Mat3::Zero();    // [kg m^2] about the tank centre
   PendulumParameters pendulum;           // kPendulum only
+  SloshLiquidSpec slosh;                 // kSlosh only
 };
 
 struct ImpulseSpec {
@@ -57,6 +83,9 @@ struct FlexParams {
   double end_time = 3.0;        // [s]
   double output_interval = 0;   // [s] 0 = every step
   ModalOptions modal;
+  // Injection point of the coupled liquid (kSlosh tanks): e.g. couple::slosh_liquid_factory(). Required
+  // when a tank is kSlosh; not persisted.
+  LiquidFactory liquid_factory;
 };
 
 // Largest omega dt the explicit rigid phase is allowed (4x below the central-difference limit 2, spec 3.8).

@@ -44,6 +44,11 @@ class LiquidModel {
   virtual void advance(const TankKinematics& k, double dt) = 0;
   // Extra scalar outputs (name suffix, value), e.g. the pendulum angle.
   virtual std::vector<std::pair<std::string, double>> outputs() const { return {}; }
+  // Mass, centre and inertia of all the liquid in the tank, whatever the coupling mode (a traction-coupled
+  // model reports mass 0 in state() and its weight in wall_force). Used for the static preload.
+  virtual LiquidState mass_properties() const { return state(); }
+  // Empty while the model is healthy; otherwise why it failed (the run then ends SOLVER_DIVERGED).
+  virtual std::string failure() const { return {}; }
 };
 
 class FrozenLiquid final : public LiquidModel {

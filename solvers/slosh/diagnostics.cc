@@ -60,7 +60,7 @@ Diagnostics SloshSolver::diagnostics() const {
 
   // Forces on the container walls: pressure p = p_d - rho Phi at the wall point; viscous shear from the
   // tangential velocity half a cell from a no-slip wall.
-  const MotionState ms = motion_.at(t_);
+  const MotionState ms = motion_at(t_);
   std::vector<double> ucell[3];
   for (int d = 0; d < dim; ++d) ucell[d] = cell_velocity(d);
   auto add = [&](Vec3& f, Vec3& mo, const Vec3& x, const Vec3& force) {

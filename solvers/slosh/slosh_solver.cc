@@ -1,6 +1,7 @@
 #include "solvers/slosh/slosh_solver.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "solvers/slosh/surface_tension.h"
@@ -239,7 +240,7 @@ double SloshSolver::velocity_scale() const {
     for (double v : u_[d]) umax = std::max(umax, std::abs(v));
   double lmax = 0;
   for (int d = 0; d < grid_.dim(); ++d) lmax = std::max(lmax, grid_.n(d) * grid_.h(d));
-  const MotionState ms = motion_.at(t_);
+  const MotionState ms = motion_at(t_);
   Vec3 ge;
   for (int d = 0; d < 3; ++d) ge[d] = ms.gravity[d] - ms.accel[d];
   double s = std::max(umax, std::sqrt(std::sqrt(dot(ge, ge)) * lmax));
@@ -325,7 +326,7 @@ double SloshSolver::stable_dt() const {
     rate = std::max(rate, m / grid_.h(d));
   }
   double dt = rate > 0 ? params_.cfl / rate : params_.max_dt;
-  const MotionState ms = motion_.at(t_);
+  const MotionState ms = motion_at(t_);
   double lmax = 0, hmin = grid_.h(0);
   for (int d = 0; d < dim; ++d) {
     lmax = std::max(lmax, grid_.n(d) * grid_.h(d));
@@ -358,7 +359,7 @@ bool SloshSolver::step(double max_dt) {
   dt = std::min(dt, max_dt);  // a short step requested by the caller (sample times, end time) is fine
   info_ = StepInfo{};
   info_.dt = dt;
-  const MotionState ms_half = motion_.at(t_ + 0.5 * dt), ms_new = motion_.at(t_ + dt);
+  const MotionState ms_half = motion_at(t_ + 0.5 * dt), ms_new = motion_at(t_ + dt);
   update_face_properties();
   info_.clipped_volume = advect_volume_fraction(grid_, c_, u_, dt, int(step_ % grid_.dim()));
   advect_momentum(dt);
@@ -382,8 +383,39 @@ bool SloshSolver::step(double max_dt) {
   return true;
 }
 
+MotionState SloshSolver::motion_at(double t) const {
+  if (!ext_end_) return motion_.at(t);
+  // Linear in time over the segment, held constant outside it (sub-steps never leave it by more than
+  // round-off).
+  const double span = ext_t1_ - ext_t0_;
+  const double w = span > 0 ? std::clamp((t - ext_t0_) / span, 0.0, 1.0) : 1.0;
+  MotionState s;
+  auto mix = [w](const Vec3& a, const Vec3& b) {
+    return Vec3{a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1]), a[2] + w * (b[2] - a[2])};
+  };
+  s.omega = mix(ext_start_->omega, ext_end_->omega);
+  s.omega_dot = mix(ext_start_->omega_dot, ext_end_->omega_dot);
+  s.accel = mix(ext_start_->accel, ext_end_->accel);
+  s.gravity = mix(ext_start_->gravity, ext_end_->gravity);
+  s.axis_point = mix(ext_start_->axis_point, ext_end_->axis_point);
+  return s;
+}
+
+bool SloshSolver::advance(double t_end, const MotionState& end) {
+  assert(t_end >= t_);
+  ext_start_ = ext_end_ ? *ext_end_ : end;
+  ext_end_ = end;
+  ext_t0_ = t_;
+  ext_t1_ = t_end;
+  // Steps of at most the remaining time; a remainder below 1e-9 of the segment is absorbed (no tiny step).
+  const double eps = 1e-9 * std::max(t_end - ext_t0_, 1e-12);
+  while (t_end - t_ > eps)
+    if (!step(t_end - t_)) return false;
+  return true;
+}
+
 std::vector<double> SloshSolver::pressure() const {
-  const MotionState ms = motion_.at(t_);
+  const MotionState ms = motion_at(t_);
   std::vector<double> p(grid_.cell_count());
   for (int k = 0; k < grid_.n(2); ++k)
     for (int j = 0; j < grid_.n(1); ++j)

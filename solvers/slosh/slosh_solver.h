@@ -24,6 +24,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,16 @@ class SloshSolver {
   // Runs to params.end_time into ctx: channels, samples, fields, summary, progress and stop.
   SolverOutcome run(SolverContext& ctx);
 
+  // Externally supplied container kinematics (the flex coupling, specs/seed-flexible-rig.md 5.1-5.2):
+  // advances from time() to t_end with the motion interpolated linearly in time from the state given by
+  // the previous call (on the first call: `end` throughout) to `end`, sub-stepping at the solver's stable
+  // dt. From the first call on, params.motion is no longer used (also not by diagnostics() or pressure()).
+  // Runs that never call it are unchanged. Returns false as step() does (failure_reason()).
+  // Requires: t_end >= time().
+  bool advance(double t_end, const MotionState& end);
+  // The container kinematics the solver uses at time t (prescribed or external).
+  MotionState motion_at(double t) const;
+
   double time() const { return t_; }
   int64_t steps() const { return step_; }
   const StepInfo& last_step() const { return info_; }
@@ -118,6 +129,9 @@ class SloshSolver {
   SloshParams params_;
   FlowGrid grid_;
   ContainerMotion motion_;
+  // External motion segment [ext_t0_, ext_t1_] (advance()); empty for prescribed runs.
+  std::optional<MotionState> ext_start_, ext_end_;
+  double ext_t0_ = 0, ext_t1_ = 0;
   PressureSolver pressure_;
   int vertical_;  // 1 in 2D, 2 in 3D
   Vec3 phi_ref_;  // reference point of the body potential (domain centre)

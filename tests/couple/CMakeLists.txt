@@ -1,0 +1,15 @@
+# Tests of the flex-slosh coupling (specs/seed-flexible-rig.md 5, acceptance P4). Labels: unit (fast
+# checks), validation (fast physics checks, each < ~30 s on one core in Release), long (full runs).
+if(NOT TARGET fsdyn_couple)
+  return()
+endif()
+function(fsdyn_couple_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE fsdyn_couple GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+fsdyn_couple_test(couple_unit_test unit slosh_liquid_test.cc)
+fsdyn_couple_test(couple_validation_test validation coupled_liquid_validation_test.cc)
+fsdyn_couple_test(couple_long_test long coupled_spinup_test.cc)
+target_compile_definitions(couple_long_test PRIVATE FSDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/flex")
