@@ -80,3 +80,13 @@ spec["tanks"] = [dict(body="tank"+s, liquid=dict(model="FROZEN", mass=1.1676, ce
                                                  inertia=2.712e-3)) for s in ("1", "2")]
 spec.update(analysis="MODAL", collar=True, modal=dict(spin_rate=two_pi, modes=12))
 write("modal_60rpm", "Modes of the collar rig at a steady 60 rpm (rigid arm, frozen liquid)", spec)
+
+# Section 2.3 spin-up to 60 rpm coupled with the sloshing solver (spec 5.4, acceptance P4; docs/flex.md):
+# the seed's mass-property coupling, a coarse 6 cells per radius grid so that the example runs in seconds.
+spec = rig(rigid_arm=True, elements=2, tank_mass=0.792)
+spec["tanks"] = [dict(body="tank"+s, liquid=dict(model="SLOSH", slosh=dict(
+    cells_per_radius=6, fill_fraction=0.5, density=1260, viscosity=1260*6.5e-4, tank_radius=0.0762,
+    coupling="MASS_PROPERTIES"))) for s in ("1", "2")]
+spec.update(collar=True, spin=dict(kind="COSINE_RAMP", rate=two_pi, ramp_time=1.0),
+            integrator=dict(scheme="STAGGERED_DIRECT", dt=0.001), end_time=3.0, output_interval=0.01)
+write("coupled_spinup_60rpm", "Section 2.3 spin-up to 60 rpm, collar, rigid arm, liquid by the sloshing solver", spec)

@@ -33,6 +33,10 @@ TEST(FlexJob, EveryExampleValidatesAndRunsShortened) {
   int count = 0;
   for (const auto& ex : fsdyn::examples::embedded_examples()) {
     if (ex.name.substr(0, 5) != "flex/") continue;
+#ifndef FSDYN_HAVE_COUPLE
+    // The coupled examples need fsdyn_couple (FSDYN_SOLVERS with couple); this build rejects them.
+    if (std::string_view(ex.json).find("\"SLOSH\"") != std::string_view::npos) continue;
+#endif
     ++count;
     fsdyn::v1::RunSpec spec = parse(ex.json);
     FieldViolations v;
@@ -87,6 +91,44 @@ TEST(FlexJob, Spinup60RpmExampleOscillatesAboutStaticFlare) {
   EXPECT_NEAR(mean, static_radial, 0.05 * static_radial);
   EXPECT_GT(hz, 2.0);
   EXPECT_LT(hz, 5.0);
+}
+
+// The SLOSH liquid (FlexLiquid.slosh, docs/flex.md coupled mode): every bad value names its field and rule;
+// zeros take the defaults.
+TEST(FlexJob, BadSloshLiquidNamesEveryField) {
+  const JobKind* k = find_job_kind(fsdyn::v1::RunSpec::kFlex);
+  ASSERT_NE(k, nullptr);
+  fsdyn::v1::RunSpec spec;
+  for (const auto& ex : fsdyn::examples::embedded_examples())
+    if (ex.name == "flex/coupled_spinup_60rpm") spec = parse(ex.json);
+  ASSERT_TRUE(spec.has_flex());
+  {
+    fsdyn::v1::RunSpec zeros = spec;
+    zeros.mutable_flex()->mutable_tanks(1)->mutable_liquid()->mutable_slosh()->Clear();
+    FieldViolations v;
+    k->validate(zeros, v);
+    const auto got = fields(v);
+#ifdef FSDYN_HAVE_COUPLE
+    EXPECT_TRUE(v.empty()) << v.list()[0].field << " " << v.list()[0].description;
+#else
+    EXPECT_TRUE(got.count("flex.tanks[0].liquid.model"));
+#endif
+  }
+  auto* s = spec.mutable_flex()->mutable_tanks(0)->mutable_liquid()->mutable_slosh();
+  s->set_cells_per_radius(100);
+  s->set_fill_fraction(1.5);
+  s->set_density(-1);
+  s->set_viscosity(-2);
+  s->set_tank_radius(-0.1);
+  s->set_cfl(0.9);
+  s->set_coupling(static_cast<fsdyn::v1::FlexSloshLiquid::Coupling>(7));
+  FieldViolations v;
+  k->validate(spec, v);
+  const auto got = fields(v);
+  for (const char* f : {"cells_per_radius", "fill_fraction", "density", "viscosity", "tank_radius", "cfl", "coupling"})
+    EXPECT_TRUE(got.count(std::string("flex.tanks[0].liquid.slosh.") + f)) << "missing " << f;
+  EXPECT_FALSE(got.count("flex.tanks[1].liquid.slosh.cfl"));
+  for (const auto& x : v.list()) EXPECT_FALSE(x.description.empty()) << x.field;
 }
 
 TEST(FlexJob, BadSpecNamesEveryFieldPath) {
