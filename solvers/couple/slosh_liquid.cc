@@ -48,6 +48,7 @@ SloshLiquid::SloshLiquid(const flex::SloshLiquidSpec& spec, const flex::Vec3& gr
   // weight, applied at the mass centre.
   wall_force_ = mass_properties_.mass * gravity_o;
   wall_moment_ = mass_properties_.centre.cross(wall_force_);
+  last_.gravity = gravity_o;
 }
 
 void SloshLiquid::update() {
@@ -68,10 +69,19 @@ void SloshLiquid::update() {
 }
 
 flex::LiquidState SloshLiquid::state() const {
-  if (spec_.coupling == flex::SloshLiquidSpec::Coupling::kMassProperties) return mass_properties_;
-  flex::LiquidState s;  // traction: the liquid is a load, not a mass of the structure (spec 5.3)
-  s.wall_force = wall_force_;
-  s.wall_moment = wall_moment_;
+  flex::LiquidState s = mass_properties_;
+  if (spec_.coupling == flex::SloshLiquidSpec::Coupling::kMassProperties) return s;
+  // Traction: the wall resultant minus what the rigid-equivalent liquid (carried as mass) already exerts,
+  // with the kinematics the flow was advanced with (see the header).
+  const flex::Vec3& c = s.centre;
+  const flex::Vec3& w = last_.omega;
+  const flex::Vec3& wd = last_.omega_dot;
+  const flex::Vec3 a_g = last_.absolute_acceleration + wd.cross(c) + w.cross(w.cross(c));
+  const flex::Vec3 f_rigid = s.mass * (last_.gravity - a_g);
+  const flex::Mat3 i_g = s.inertia - s.mass * (c.squaredNorm() * flex::Mat3::Identity() - c * c.transpose());
+  const flex::Vec3 m_rigid = c.cross(f_rigid) - i_g * wd - w.cross(i_g * w);
+  s.wall_force = wall_force_ - f_rigid;
+  s.wall_moment = wall_moment_ - m_rigid;
   return s;
 }
 
@@ -84,6 +94,7 @@ void SloshLiquid::advance(const flex::TankKinematics& k, double dt) {
     return;
   }
   last_substeps_ = solver_->steps() - before;
+  last_ = k;
   update();
   if (!mass_properties_.centre.allFinite() || !wall_force_.allFinite()) failure_ = "non-finite liquid state";
 }

@@ -9,8 +9,14 @@
 // Exchange (spec 5.2): advance(k, dt) steps the flow to the end of the structure's step with the motion
 // interpolated linearly from the previous step's kinematics to k, sub-stepping at the flow's stable dt;
 // the structure reads state() at the start of its next step (one-step lag). Mass-property mode returns
-// mass, centre and inertia about the tank centre (spec 5.1); traction mode returns mass 0 and the wall
-// pressure + shear force and moment about the tank centre (spec 5.3), hydrostatic m g before the first step.
+// mass, centre and inertia about the tank centre (spec 5.1). Traction mode (spec 5.3) applies the wall
+// pressure + shear resultant F_w, M_w split for stability: the rigid-equivalent part goes in as mass
+// properties (so the structure carries the liquid's inertia implicitly; a lagged full traction load on the
+// 0.792 kg tank with 1.17 kg of liquid diverges: the added-mass instability), and the rest as a load:
+//   $F = F_w - m (g - a_G),\quad a_G = a_T + \dot\Omega 	imes c + \Omega 	imes (\Omega 	imes c),$
+//   $M = M_w - [c 	imes m (g - a_G) - I_G \dot\Omega - \Omega 	imes I_G \Omega]$  (about the tank centre),
+// the liquid's momentum relative to the tank that mass-property coupling misses. F_w = m g before the
+// first step (liquid at rest).
 // Invariants: state() is finite until failure() is non-empty. Thread safety: one instance per run.
 #pragma once
 
@@ -42,6 +48,8 @@ class SloshLiquid final : public flex::LiquidModel {
   std::string failure() const override { return failure_; }
 
   const slosh::SloshSolver& solver() const { return *solver_; }
+  // The full wall pressure + shear force [N] and moment [N m] (about the tank centre) of the current state.
+  std::pair<flex::Vec3, flex::Vec3> wall_traction() const { return {wall_force_, wall_moment_}; }
 
  private:
   void update();
@@ -50,6 +58,7 @@ class SloshLiquid final : public flex::LiquidModel {
   std::unique_ptr<slosh::SloshSolver> solver_;
   flex::LiquidState mass_properties_;  // of the current flow state
   flex::Vec3 wall_force_, wall_moment_;
+  flex::TankKinematics last_;  // the kinematics of the last advance (the rigid-equivalent load)
   int64_t last_substeps_ = 0;
   double volume_error_ = 0;
   std::string failure_;

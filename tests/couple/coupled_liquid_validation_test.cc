@@ -99,7 +99,7 @@ TEST(CoupledLiquid, SteadySpinShiftsTheMassCentreToTheParaboloids) {
 // to a = (3, 0, 3) m/s^2 and held; the liquid then moves with the tank, so the wall force is
 // F = m (g - a) = m (-3, 0, -12.81) (momentum balance of the liquid; the gas adds 1e-3 of it). Averaged over
 // 1.2..1.5 s. Tolerance 2 % of |F| per component (measured 0.6 %): the residual sloshing and the cut-cell
-// wall area.
+// wall area. The load applied beyond the rigid-equivalent part (state().wall_force) is that same error.
 TEST(CoupledLiquid, TractionForceBalancesTheLiquidMomentum) {
   SloshLiquid liquid(spec(flex::SloshLiquidSpec::Coupling::kTraction), {0, 0, -kG});
   const flex::Vec3 a0(3, 0, 3);
@@ -109,19 +109,21 @@ TEST(CoupledLiquid, TractionForceBalancesTheLiquidMomentum) {
     k.absolute_acceleration = a0 * (t >= 0.5 ? 1.0 : 0.5 * (1 - std::cos(kPi * t / 0.5)));
     return k;
   };
-  flex::Vec3 f = flex::Vec3::Zero();
+  flex::Vec3 f = flex::Vec3::Zero(), extra = flex::Vec3::Zero();
   int n = 0;
   drive(liquid, 1.5, kin, 1.2, [&](double) {
-    f += liquid.state().wall_force;
+    f += liquid.wall_traction().first;
+    extra += liquid.state().wall_force;
     ++n;
   });
   f /= n;
+  extra /= n;
   const double m = liquid.mass_properties().mass;
   const flex::Vec3 ref = m * (flex::Vec3(0, 0, -kG) - a0);
-  std::printf("traction: F %.4f %.4f %.4f N (ref %.4f %.4f %.4f), mass %.4f\n", f.x(), f.y(), f.z(), ref.x(),
-              ref.y(), ref.z(), m);
-  EXPECT_EQ(liquid.state().mass, 0);
+  std::printf("traction: F %.4f %.4f %.4f N (ref %.4f %.4f %.4f), mass %.4f, load beyond the rigid part %.4f N\n",
+              f.x(), f.y(), f.z(), ref.x(), ref.y(), ref.z(), m, extra.norm());
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(f(d), ref(d), 0.02 * ref.norm()) << d;
+  EXPECT_LT(extra.norm(), 0.02 * ref.norm());
 }
 
 }  // namespace

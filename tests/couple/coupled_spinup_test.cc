@@ -3,16 +3,18 @@
 // R = 0.0762 m, cosine ramp to 2 pi rad/s in 1 s, dt = 1 ms, 3 s; mass-property coupling (the seed's).
 // Measured: the tank-centre radial displacement (the "flare") averaged over the last second, against the
 // experiment (19 mm, P4: +-30 %) and against the same rig with the frozen liquid (spec 5.5 (a)).
-// Reference: 19 mm (P4). Tolerance: P4's 30 %. The frozen liquid gives ~25 mm, outside it; the coupled
-// liquid's outward mass-centre shift (+20 mm at 60 rpm, spec 5.5) adds load, so the seed's model is not
-// expected to meet P4 with a rigid arm either (its own report, spec 4.6): the assertion is on the physics
-// that must hold (coupled flare > frozen flare by the paraboloid's extra centripetal load, within 30 %),
-// and the figure against 19 mm is printed.
+// The 19 mm of P4 (+-30 %) is printed, not asserted: the rigid-arm model is stiffer than the rig (spec 4.6,
+// 5.6), and the figure sits at the edge of the band. Asserted is what the coupling must reproduce: once the
+// liquid has settled (last second), the coupled flare equals that of a frozen liquid placed at the 60 rpm
+// quasi-static paraboloid's mass properties (spec 5.5 table: c = (+20.4, 0, -20.0) mm, I = diag(2.774,
+// 2.723, 2.774)e-3, I_xz = -5.3e-6 kg m^2), tolerance 3 % (the residual sloshing, the 6 cells/R grid's
+// +1 % inertia and 0.5 % mass-centre errors); and the liquid centre itself is at +20.4 mm, 10 %.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "solvers/common/memory_context.h"
 #include "solvers/couple/slosh_liquid.h"
@@ -21,7 +23,8 @@
 namespace fsdyn::couple {
 namespace {
 
-flex::FlexParams spinup(flex::LiquidKind liquid, int cells_per_radius, double end_time = 3.0) {
+// Frozen liquid at rest (spec 5.5 (a)) or, paraboloid = true, at the 60 rpm quasi-static state (5.5 (b)).
+flex::FlexParams spinup(flex::LiquidKind liquid, int cells_per_radius, bool paraboloid = false, double end_time = 3.0) {
   flex::FlexParams p;
   p.model = flex::seed_rig({.rod_elements = 2, .rigid_arm = true, .tank_mass = 0.792});
   for (const char* t : {"tank1", "tank2"}) {
@@ -31,6 +34,12 @@ flex::FlexParams spinup(flex::LiquidKind liquid, int cells_per_radius, double en
     ts.liquid_mass = 1.1676;
     ts.liquid_centre = {0, 0, -0.02858};
     ts.liquid_inertia = 2.712e-3 * flex::Mat3::Identity();
+    if (paraboloid) {
+      // Side 2 is side 1 turned 180 degrees about the spin axis: x and y change sign, so does I_xz.
+      const double side = std::string(t) == "tank1" ? 1.0 : -1.0;
+      ts.liquid_centre = {side * 0.0204, 0, -0.0200};
+      ts.liquid_inertia << 2.774e-3, 0, side * -5.3e-6, 0, 2.723e-3, 0, side * -5.3e-6, 0, 2.774e-3;
+    }
     ts.slosh.cells_per_radius = cells_per_radius;
     p.tanks.push_back(ts);
   }
@@ -71,15 +80,34 @@ Flare run(const flex::FlexParams& p) {
 
 TEST(CoupledSpinup, Flare60RpmAgainstExperimentAndFrozenLiquid) {
   const Flare frozen = run(spinup(flex::LiquidKind::kFrozen, 6));
+  const Flare steady = run(spinup(flex::LiquidKind::kFrozen, 6, true));
   const Flare coupled = run(spinup(flex::LiquidKind::kSlosh, 6));
   std::printf("2.3 spin-up 60 rpm: flare mean over the last second: coupled %.2f mm (final %.2f, liquid centre "
-              "x %.2f mm), frozen %.2f mm (final %.2f), experiment 19 mm (P4: 13.3..24.7 mm)\n",
+              "x %.2f mm), frozen at rest %.2f mm (final %.2f), frozen at the paraboloid %.2f mm, experiment "
+              "19 mm (P4: 13.3..24.7 mm)\n",
               1e3 * coupled.mean, 1e3 * coupled.last, 1e3 * coupled.liquid_x, 1e3 * frozen.mean,
-              1e3 * frozen.last);
-  EXPECT_GT(coupled.mean, frozen.mean);
-  EXPECT_NEAR(coupled.mean, frozen.mean, 0.3 * frozen.mean);
-  // The liquid's mass centre sits near the 60 rpm paraboloid's +20.4 mm (spec 5.5 table), 20 %.
-  EXPECT_NEAR(coupled.liquid_x, 0.0204, 0.2 * 0.0204);
+              1e3 * frozen.last, 1e3 * steady.mean);
+  EXPECT_NEAR(coupled.mean, steady.mean, 0.03 * steady.mean);
+  EXPECT_NEAR(coupled.liquid_x, 0.0204, 0.1 * 0.0204);
+}
+
+}  // namespace
+}  // namespace fsdyn::couple
+
+namespace fsdyn::couple {
+namespace {
+
+// Traction mode (spec 5.3) on the same rig: the liquid (1.17 kg) is a load on a 0.792 kg dry tank, applied
+// with the one-step lag and no sub-iterations. Measured: whether the run stays bounded and its flare against
+// the mass-property run; the assertion is that it completes and is within 10 % of it.
+TEST(CoupledSpinup, TractionModeAgainstMassPropertyMode) {
+  flex::FlexParams mass = spinup(flex::LiquidKind::kSlosh, 6);
+  flex::FlexParams traction = mass;
+  for (auto& t : traction.tanks) t.slosh.coupling = flex::SloshLiquidSpec::Coupling::kTraction;
+  const Flare fm = run(mass), ft = run(traction);
+  std::printf("2.3 spin-up 60 rpm, 6 cells/R: flare mean over the last second: traction %.2f mm (final %.2f), "
+              "mass properties %.2f mm (final %.2f)\n", 1e3 * ft.mean, 1e3 * ft.last, 1e3 * fm.mean, 1e3 * fm.last);
+  EXPECT_NEAR(ft.mean, fm.mean, 0.1 * fm.mean);
 }
 
 }  // namespace

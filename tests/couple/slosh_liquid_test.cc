@@ -76,7 +76,8 @@ TEST(SloshLiquid, SubStepsWhenTheFlowStepIsShorter) {
   EXPECT_GE(substeps, 2);
 }
 
-// Traction mode before the first step reports the liquid's weight (spec 5.3), mass-property mode its mass.
+// Before the first step the traction is the liquid's weight (spec 5.3); both modes carry the mass, and the
+// traction mode's load beyond the rigid-equivalent part is then zero (1e-12).
 TEST(SloshLiquid, CouplingModesReportMassOrLoad) {
   flex::SloshLiquidSpec s = coarse_spec();
   SloshLiquid mass_mode(s, {0, 0, -9.81});
@@ -85,9 +86,10 @@ TEST(SloshLiquid, CouplingModesReportMassOrLoad) {
   const double m = mass_mode.state().mass;
   EXPECT_GT(m, 0);
   EXPECT_EQ(mass_mode.state().wall_force.norm(), 0);
-  EXPECT_EQ(traction.state().mass, 0);
-  EXPECT_NEAR(traction.state().wall_force.z(), -9.81 * m, 1e-12 * m);
-  EXPECT_NEAR(traction.mass_properties().mass, m, 1e-12 * m);
+  EXPECT_NEAR(traction.state().mass, m, 1e-12 * m);
+  EXPECT_NEAR(traction.wall_traction().first.z(), -9.81 * m, 1e-12 * m);
+  EXPECT_LT(traction.state().wall_force.norm(), 1e-12 * m);
+  EXPECT_LT(traction.state().wall_moment.norm(), 1e-12 * m);
 }
 
 flex::FlexParams slosh_params() {
