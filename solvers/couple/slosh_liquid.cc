@@ -2,8 +2,10 @@
 
 #include <cassert>
 #include <cmath>
+#include <numbers>
 
 #include "solvers/slosh/tank/tank_run.h"
+#include "solvers/slosh/tank/wall_sensor.h"
 
 namespace fsdyn::couple {
 
@@ -27,7 +29,8 @@ slosh::MotionState container_motion(const flex::TankKinematics& k) {
   return ms;
 }
 
-SloshLiquid::SloshLiquid(const flex::SloshLiquidSpec& spec, const flex::Vec3& gravity_o) : spec_(spec) {
+SloshLiquid::SloshLiquid(const flex::SloshLiquidSpec& spec, const flex::Vec3& gravity_o)
+    : spec_(spec), shape_(slosh::TankShape::sphere(spec.tank_radius)) {
   assert(spec.tank_radius > 0 && spec.fill_fraction > 0 && spec.fill_fraction < 1);
   slosh::TankRunSpec run;
   run.shape = slosh::TankShape::sphere(spec.tank_radius);
@@ -101,11 +104,21 @@ void SloshLiquid::advance(const flex::TankKinematics& k, double dt) {
 
 std::vector<std::pair<std::string, double>> SloshLiquid::outputs() const {
   const flex::Vec3& c = mass_properties_.centre;
+  // Sensor azimuths (wall_sensor.h): psi = 0 looks along -x; inboard is towards the spin axis, -r_T.
+  const flex::Vec3& r = last_.position;
+  const double psi_in = std::hypot(r.x(), r.y()) > 0 ? std::atan2(r.y(), r.x()) : 0.0;
+  slosh::FlowSnapshot snap;
+  snap.geometry = &*solver_->params().geometry;
+  snap.liquid_fraction = solver_->volume_fraction();
+  const double h_in = slosh::wall_height(shape_, snap, psi_in).at_wall;
+  const double h_out = slosh::wall_height(shape_, snap, psi_in + std::numbers::pi).at_wall;
   return {{"liquid_centre_x", c.x()},
           {"liquid_centre_y", c.y()},
           {"liquid_centre_z", c.z()},
           {"flow_substeps", double(last_substeps_)},
-          {"volume_error", volume_error_}};
+          {"volume_error", volume_error_},
+          {"h_inboard", h_in},
+          {"h_outboard", h_out}};
 }
 
 flex::LiquidFactory slosh_liquid_factory() {

@@ -27,6 +27,7 @@
 
 #include "solvers/flex/flex.h"
 #include "solvers/flex/liquid.h"
+#include "solvers/slosh/geometry/tank_shape.h"
 #include "solvers/slosh/slosh_solver.h"
 
 namespace fsdyn::couple {
@@ -42,7 +43,9 @@ class SloshLiquid final : public flex::LiquidModel {
 
   flex::LiquidState state() const override;
   void advance(const flex::TankKinematics& k, double dt) override;
-  // liquid_centre_x/y/z [m] (all coupling modes), flow_substeps [-] of the last step, volume_error [-].
+  // liquid_centre_x/y/z [m] (all coupling modes), flow_substeps [-] of the last step, volume_error [-],
+  // h_inboard / h_outboard [-]: free-surface height / R at the wall towards / away from the spin axis
+  // (slosh wall_sensor.h, extrapolated to the wall; the photopots 1, 2 of spec 5.4 item 7).
   std::vector<std::pair<std::string, double>> outputs() const override;
   flex::LiquidState mass_properties() const override { return mass_properties_; }
   std::string failure() const override { return failure_; }
@@ -59,6 +62,7 @@ class SloshLiquid final : public flex::LiquidModel {
   flex::LiquidState mass_properties_;  // of the current flow state
   flex::Vec3 wall_force_, wall_moment_;
   flex::TankKinematics last_;  // the kinematics of the last advance (the rigid-equivalent load)
+  slosh::TankShape shape_;
   int64_t last_substeps_ = 0;
   double volume_error_ = 0;
   std::string failure_;

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <functional>
 #include <numbers>
+#include <string>
 
 #include "solvers/couple/slosh_liquid.h"
 
@@ -80,17 +81,31 @@ TEST(CoupledLiquid, SteadySpinShiftsTheMassCentreToTheParaboloids) {
     if (t >= ts) return spinning_tank(wf, 0);
     return spinning_tank(0.5 * wf * (1 - std::cos(kPi * t / ts)), 0.5 * wf * kPi / ts * std::sin(kPi * t / ts));
   };
-  double cx = 0, cz = 0;
+  double cx = 0, cz = 0, h_in = 0, h_out = 0;
   int n = 0;
+  auto output = [&](const std::string& name) -> double {
+    for (const auto& [k, v] : liquid.outputs())
+      if (k == name) return v;
+    return NAN;
+  };
   drive(liquid, 2.5, kin, 2.0, [&](double) {
     cx += liquid.state().centre.x();
     cz += liquid.state().centre.z();
+    h_in += output("h_inboard");
+    h_out += output("h_outboard");
     ++n;
   });
   cx /= n;
   cz /= n;
+  h_in /= n;
+  h_out /= n;
+  std::printf("60 rpm: wall h/R outboard %.3f (ref +0.723) inboard %.3f (ref -0.705)\n", h_out, h_in);
+  // Wall heights against the paraboloid's (spec 5.5 table), P4's tolerance 0.05 (at 8 cells per radius the
+  // sensor reads a 90 degree contact angle's meniscus, spec 5.4 item 7).
+  EXPECT_NEAR(h_out, 0.723, 0.05);
+  EXPECT_NEAR(h_in, -0.705, 0.05);
   std::printf("60 rpm: centre x %.5f (ref 0.0204) z %.5f (ref -0.0200), volume error %.2e\n", cx, cz,
-              liquid.outputs().back().second);
+              output("volume_error"));
   EXPECT_NEAR(cx, 0.0204, 0.05 * 0.0204);
   EXPECT_NEAR(cz, -0.0200, 0.05 * 0.0204);
 }

@@ -57,6 +57,8 @@ flex::FlexParams spinup(flex::LiquidKind liquid, int cells_per_radius, bool para
 
 struct Flare {
   double mean = 0, last = 0, liquid_x = 0;
+  double h_out = 0, h_in = 0;  // tank 1 wall heights h/R, mean over the last second (coupled runs)
+  double hz = 0;               // flare oscillation frequency over the last second (mean crossings / 2)
 };
 
 Flare run(const flex::FlexParams& p) {
@@ -73,8 +75,17 @@ Flare run(const flex::FlexParams& p) {
   for (std::size_t i = 0; i < r.size(); ++i)
     if (t[i] >= t.back() - 1.0 - 1e-9) f.mean += r[i], ++n;
   f.mean /= std::max(n, 1);
+  int crossings = 0;
+  for (std::size_t i = 1; i < r.size(); ++i)
+    if (t[i] >= t.back() - 1.0 - 1e-9 && (r[i] - f.mean) * (r[i - 1] - f.mean) < 0) ++crossings;
+  f.hz = crossings / 2.0;
   f.last = r.empty() ? 0 : r.back();
-  if (p.tanks[0].liquid == flex::LiquidKind::kSlosh) f.liquid_x = ctx.series("tank1.liquid_centre_x").back();
+  if (p.tanks[0].liquid == flex::LiquidKind::kSlosh) {
+    f.liquid_x = ctx.series("tank1.liquid_centre_x").back();
+    const auto ho = ctx.series("tank1.h_outboard"), hi = ctx.series("tank1.h_inboard");
+    for (std::size_t i = 0; i < ho.size(); ++i)
+      if (t[i] >= t.back() - 1.0 - 1e-9) f.h_out += ho[i] / n, f.h_in += hi[i] / n;
+  }
   return f;
 }
 
@@ -89,6 +100,16 @@ TEST(CoupledSpinup, Flare60RpmAgainstExperimentAndFrozenLiquid) {
               1e3 * frozen.last, 1e3 * steady.mean);
   EXPECT_NEAR(coupled.mean, steady.mean, 0.03 * steady.mean);
   EXPECT_NEAR(coupled.liquid_x, 0.0204, 0.1 * 0.0204);
+  // P4: dominant oscillation 2-5 Hz.
+  std::printf("2.3 spin-up 60 rpm: flare oscillation over the last second %.1f Hz (P4 2-5 Hz; frozen %.1f Hz)\n",
+              coupled.hz, frozen.hz);
+  EXPECT_GE(coupled.hz, 2.0);
+  EXPECT_LE(coupled.hz, 5.0);
+  // P4: steady h/R outboard +0.72, inboard -0.70 (analytic), +-0.05.
+  std::printf("2.3 spin-up 60 rpm: wall h/R over the last second: outboard %.3f (P4 +0.72), inboard %.3f (P4 -0.70)\n",
+              coupled.h_out, coupled.h_in);
+  EXPECT_NEAR(coupled.h_out, 0.72, 0.05);
+  EXPECT_NEAR(coupled.h_in, -0.70, 0.05);
 }
 
 }  // namespace
