@@ -47,6 +47,38 @@ if(FSDYN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
+# Unity builds for the service, client and test targets: their files nearly all parse the same heavy headers
+# (gRPC with the generated service header is about 6 s per file, GoogleTest 2.5 s), so compiling them four
+# to a translation unit more than halves their compile time (fsdyn: 252 s -> 70 s of CPU). Precompiled headers
+# were measured slower here: the gRPC PCH is 225 MB and loading it costs more than parsing. Not used for the
+# solvers, whose time goes into optimising their own code. FSDYN_UNITY=OFF builds file by file.
+option(FSDYN_UNITY "Compile the service, client and test targets as unity builds" ON)
+function(fsdyn_unity_build)
+  if(FSDYN_UNITY)
+    set_target_properties(${ARGN} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  endif()
+endfunction()
+
+# Benchmarks are not part of `all` (so `make test` does not compile them): `make bench` builds the target
+# `benches`, which depends on every executable under bench/.
+add_custom_target(benches)
+function(fsdyn_add_bench_dir dir)
+  add_subdirectory(${dir} EXCLUDE_FROM_ALL)
+  set(pending ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+  while(pending)
+    list(POP_FRONT pending d)
+    get_property(targets DIRECTORY ${d} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(t IN LISTS targets)
+      get_target_property(type ${t} TYPE)
+      if(type STREQUAL "EXECUTABLE")
+        add_dependencies(benches ${t})
+      endif()
+    endforeach()
+    get_property(subdirs DIRECTORY ${d} PROPERTY SUBDIRECTORIES)
+    list(APPEND pending ${subdirs})
+  endwhile()
+endfunction()
+
 # Shared solver infrastructure: SolverContext, FieldViolations, rotations, ODE integrators.
 add_subdirectory(solvers/common)
 if(FSDYN_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/common/CMakeLists.txt)
@@ -73,7 +105,7 @@ foreach(solver IN LISTS FSDYN_SOLVERS)
     add_subdirectory(tests/${solver})
   endif()
   if(FSDYN_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/${solver}/CMakeLists.txt)
-    add_subdirectory(bench/${solver})
+    fsdyn_add_bench_dir(bench/${solver})
   endif()
 endforeach()
 
@@ -90,9 +122,9 @@ if(FSDYN_BUILD_SERVICE)
       add_subdirectory(tests/${area})
     endif()
   endforeach()
-  foreach(area IN ITEMS storage server)
+  foreach(area IN ITEMS storage server results)
     if(FSDYN_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/${area}/CMakeLists.txt)
-      add_subdirectory(bench/${area})
+      fsdyn_add_bench_dir(bench/${area})
     endif()
   endforeach()
   if(FSDYN_BUILD_FUZZ)

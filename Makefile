@@ -63,6 +63,7 @@ validate: build
 	cd $(BUILD_DIR) && OMP_WAIT_POLICY=PASSIVE ctest -L long --output-on-failure --timeout 3600
 
 bench: build
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target benches
 	@bash bench/run_all.sh $(BUILD_DIR)
 
 format:

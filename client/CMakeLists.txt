@@ -15,3 +15,4 @@ add_executable(fsdyn main.cc common.cc cmd_submit.cc cmd_runs.cc cmd_watch.cc cm
                      cmd_rig.cc cmd_plot.cc cmd_compare.cc cmd_export.cc cmd_artifacts.cc)
 # fsdyn_results: plot, compare and export (issue 9, docs/results.md).
 target_link_libraries(fsdyn PRIVATE fsdyn_client fsdyn_results CLI11::CLI11)
+fsdyn_unity_build(fsdyn_client fsdyn)

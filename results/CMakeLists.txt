@@ -18,9 +18,4 @@ add_library(fsdyn_results STATIC
   hdf5_export.cc csv_export.cc vtk_export.cc)
 target_include_directories(fsdyn_results PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsdyn_results PUBLIC fsdyn_proto fsdyn_common PRIVATE PkgConfig::CAIRO PkgConfig::HDF5)
-
-# Benchmarks (bench/results): the top-level CMakeLists adds bench/ folders of solvers, storage and server only,
-# so this library adds its own.
-if(FSDYN_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/results/CMakeLists.txt)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/results ${PROJECT_BINARY_DIR}/bench/results)
-endif()
+fsdyn_unity_build(fsdyn_results)

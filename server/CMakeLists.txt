@@ -24,6 +24,7 @@ target_link_libraries(fsdyn_server_core PUBLIC fsdyn_jobs fsdyn_storage fsdyn_ex
 # Plots and exports over HTTP (issue 9): server/http_results_routes.cc on results/ (fsdyn_results).
 target_sources(fsdyn_server_core PRIVATE http_results_routes.cc)
 target_link_libraries(fsdyn_server_core PUBLIC fsdyn_results)
+fsdyn_unity_build(fsdyn_server_core)
 
 add_executable(fsdynd main.cc)
 target_link_libraries(fsdynd PRIVATE fsdyn_server_core CLI11::CLI11)

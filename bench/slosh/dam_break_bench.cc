@@ -231,7 +231,8 @@ int main(int argc, char** argv) {
   const std::string recorded =
       std::string(FSDYN_BENCH_DIR) + "/results/interfoam_dam_break_" + std::to_string(n) + suffix + ".txt";
   Run of;
-  if (interfoam == "run" && on_path) {
+  const bool ran_interfoam = interfoam == "run" && on_path;  // else read the recorded file (unless skip)
+  if (ran_interfoam) {
     of = run_interfoam(n, t_end, "open", 0.07, maxco);
     std::printf("interFoam v1912 %dx%d (run now, tutorial settings: open top, sigma 0.07, maxCo %g): ", n, n, maxco);
   } else if (interfoam != "skip") {
@@ -247,7 +248,9 @@ int main(int argc, char** argv) {
     std::printf("ratio interFoam/fsdyn (%d thread): wall %.2f, cpu %.2f (target >= 3)\n", threads.front(),
                 of.wall / first.wall, of.cpu / first.cpu);
   } else if (interfoam != "skip") {
-    std::printf("no interFoam figures (%s)\n", on_path ? "run failed" : "no recorded file for this grid");
+    const std::string why = ran_interfoam ? "the interFoam run failed"
+                                          : "no recording bench/slosh/results/" + recorded.substr(recorded.rfind('/') + 1);
+    std::printf("no interFoam figures (%s)\n", why.c_str());
   }
 
   if (separate) {

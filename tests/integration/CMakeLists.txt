@@ -35,6 +35,7 @@ target_link_libraries(fsdyn_integration_tests PRIVATE fsdyn_integration_harness 
 if(FSDYN_HTTPLIB)
   target_link_libraries(fsdyn_integration_tests PRIVATE ${FSDYN_HTTPLIB})
 endif()
+fsdyn_unity_build(fsdyn_integration_tests)
 # Each test starts its own server (or its suite shares one); about a minute on one core in Release.
 gtest_discover_tests(fsdyn_integration_tests PROPERTIES LABELS integration TIMEOUT 300
                      DISCOVERY_TIMEOUT 60)

@@ -14,6 +14,7 @@ add_executable(results_tests
   ticks_test.cc plot_geometry_test.cc compare_test.cc csv_table_test.cc kind_views_test.cc export_test.cc)
 target_link_libraries(results_tests PRIVATE fsdyn_results PkgConfig::RESULTS_TEST_CAIRO PkgConfig::RESULTS_TEST_HDF5
   GTest::gtest_main)
+fsdyn_unity_build(results_tests)
 target_compile_definitions(results_tests PRIVATE
   FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   FSDYN_H5DUMP="${H5DUMP}"

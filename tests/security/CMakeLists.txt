@@ -5,6 +5,7 @@
 #   security_load_test           label load: 50 clients for 60 s (`make loadtest`), not in `make test`
 add_executable(security_unit_tests token_file_test.cc owner_scope_test.cc solver_fault_test.cc)
 target_link_libraries(security_unit_tests PRIVATE fsdyn_server_core GTest::gtest_main)
+fsdyn_unity_build(security_unit_tests)
 gtest_discover_tests(security_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 if(NOT TARGET fsdyn_integration_harness)
@@ -24,6 +25,7 @@ target_link_libraries(fsdyn_security_helpers PUBLIC fsdyn_integration_harness GT
 add_executable(security_integration_tests auth_test.cc tls_test.cc limits_test.cc fault_test.cc)
 target_link_libraries(security_integration_tests PRIVATE fsdyn_security_helpers GTest::gtest_main
   nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::SEC_HTTPLIB OpenSSL::SSL OpenSSL::Crypto)
+fsdyn_unity_build(security_integration_tests)
 # Each suite starts its own servers; about 40 s on one core in Release.
 gtest_discover_tests(security_integration_tests PROPERTIES LABELS integration TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 

@@ -3,6 +3,7 @@
 function(fsdyn_slosh_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE fsdyn_slosh GTest::gtest_main)
+  fsdyn_unity_build(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -12,4 +12,5 @@ add_executable(fsdyn_storage_tests
   store_runs_test.cc
 )
 target_link_libraries(fsdyn_storage_tests PRIVATE fsdyn_storage GTest::gtest_main)
+fsdyn_unity_build(fsdyn_storage_tests)
 gtest_discover_tests(fsdyn_storage_tests PROPERTIES LABELS unit)
