@@ -181,7 +181,8 @@ fsdyn::v1::RunSpec diverging_flex_spec() {
 TEST(FaultTest, ADivergingSolverFailsOnlyItsOwnRunAndKeepsItsHistory) {
   Harness h({"--token", kAdminToken}, 2);
   ASSERT_TRUE(h.start());
-  FSDYN_REQUIRE_KIND(h, "flex", flex_example);
+  FSDYN_REQUIRE_KIND(h, "flex", flex_example);  // the flex kind is built (its example is not used)
+  (void)flex_example;
   FSDYN_REQUIRE_KIND(h, "rig", rig_example);
   const std::string diverging = create(h, diverging_flex_spec());
   fsdyn::v1::CreateRunRequest nominal;
