@@ -92,9 +92,11 @@ fuzz: deps deps-fuzz
 	done; \
 	if [ -n "$$failed" ]; then echo "make fuzz: crashes in:$$failed"; exit 1; fi
 
-# The suite under AddressSanitizer and UndefinedBehaviorSanitizer (a full build of its own: ~20 min on 2 cores).
+# The suite under AddressSanitizer and UndefinedBehaviorSanitizer: a full build of its own at -O1 -g1 (line
+# numbers in reports, faster to compile than -O2 -g; about 30 CPU-minutes), then the tests (slower under ASan).
 test-sanitize: deps
-	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFSDYN_SANITIZE=ON -DFSDYN_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
+	  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DFSDYN_SANITIZE=ON -DFSDYN_BUILD_BENCH=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && OMP_WAIT_POLICY=PASSIVE ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest -L 'unit|validation|integration' --output-on-failure -j 2 --timeout 1800
