@@ -112,7 +112,7 @@ TEST(RotatingBeam, R2HangingRodStaticDeflection) {
 
 TEST(RotatingBeam, R3GeometricStiffeningTable) {
   const AssembledModel am = assemble(radial_beam(10, 1.0, true));
-  const auto& sec = radial_beam(1, 1, true).beams[0].section;
+  const BeamSection sec = radial_beam(1, 1, true).beams[0].section;  // a copy: the model is a temporary
   const double s = std::sqrt(sec.mass_per_length() / (sec.youngs_modulus * sec.izz));  // L = 1
   const double om_hat[] = {0, 1, 2, 3, 4, 5, 6, 8, 10, 12};
   const double flap1[] = {3.5160, 3.6816, 4.1373, 4.7973, 5.5850, 6.4495, 7.3604, 9.2568, 11.2023, 13.1702};
