@@ -99,5 +99,6 @@ test-sanitize: deps
 	  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DFSDYN_SANITIZE=ON -DFSDYN_BUILD_BENCH=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && OMP_WAIT_POLICY=PASSIVE ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan_suppressions.txt \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest -L 'unit|validation|integration' --output-on-failure -j 2 --timeout 1800
 

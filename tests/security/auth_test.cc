@@ -144,7 +144,9 @@ TEST_F(AuthTest, UsersSeeOnlyTheirOwnRunsAndAdminsSeeAll) {
   EXPECT_EQ(http().Get("/v1/runs/" + a, bearer(kAdminToken))->status, 200);
   auto mine = http().Get("/v1/runs", bearer(kBobToken));
   ASSERT_TRUE(mine);
-  for (const auto& r : nlohmann::json::parse(mine->body)["runs"]) EXPECT_EQ(r["owner"], "bob");
+  const auto listed = nlohmann::json::parse(mine->body);  // named: a range-for over a temporary's member dangles
+  ASSERT_FALSE(listed["runs"].empty());
+  for (const auto& r : listed["runs"]) EXPECT_EQ(r["owner"], "bob");
 }
 
 TEST(AuthSingleToken, TheSingleTokenIsAnAdminToken) {
