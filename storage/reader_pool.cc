@@ -39,15 +39,12 @@ size_t ReaderPool::idle_connections() {
 }
 
 void ReaderPool::give_back(std::unique_ptr<Db> db) {
-  {
-    std::lock_guard lock(mu_);
-    if (idle_.size() < max_idle_) {
-      idle_.push_back(std::move(db));
-      return;
-    }
-  }
-  db.reset(); // beyond the idle bound: closed outside the lock (closing frees
-              // its page cache)
+  std::lock_guard lock(mu_);
+  // Beyond max_idle warm connections, a returned connection is kept (reopening one would cost the schema
+  // read, the WAL index mapping and its prepared statements on every read of a busy server) but its page
+  // cache is released, so SQLite's memory stays bounded by the warm ones.
+  if (idle_.size() >= max_idle_) sqlite3_db_release_memory(db->raw());
+  idle_.push_back(std::move(db));
 }
 
 } // namespace fsdyn::storage::detail

@@ -3,10 +3,11 @@
 // their own connections with busy_timeout).
 //
 // Invariants: a leased connection is used by one thread until the lease ends;
-// each connection has query_only set, so a reader can never write. At most
-// max_idle connections are kept when idle: a lease beyond them opens a
-// connection that is closed when it ends, so the pool's page caches stay
-// bounded. Thread safety: lease() from any thread.
+// each connection has query_only set, so a reader can never write. The pool
+// grows to the peak number of concurrent readers, but at most max_idle idle
+// connections keep their page caches: one returned beyond them has its cache
+// released (sqlite3_db_release_memory), so SQLite's memory stays bounded.
+// Thread safety: lease() from any thread.
 #pragma once
 
 #include <chrono>
@@ -39,7 +40,7 @@ public:
              int max_idle);
   // Throws SqlError if a new connection cannot be opened.
   Lease lease();
-  // Connections open and idle now (at most max_idle).
+  // Connections open and idle now (the peak number of concurrent readers).
   size_t idle_connections();
 
 private:

@@ -139,9 +139,10 @@ struct StoreOptions {
   // would grow the file past it fails with ResourceExhausted, as a full disk does; the run whose samples it
   // carried sees it in RunWriter::status() (docs/operations.md "Full disk").
   int64_t max_bytes = 0;
-  // Read connections kept open when idle. More concurrent readers than this get fresh connections that are
-  // closed when their read ends, so SQLite's memory stays bounded (each connection's page cache is up to
-  // 2 MiB) however many streams were open at the peak (issue 8 "resident memory stable").
+  // Idle read connections that keep their page caches (up to 2 MiB each). A connection returned when this
+  // many are idle stays open (reopening costs the schema read on every read of a busy server) but has its
+  // cache released, so SQLite's memory stays bounded however many streams were open at the peak (issue 8
+  // "resident memory stable").
   int max_idle_readers = 8;
 };
 
