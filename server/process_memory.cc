@@ -15,8 +15,7 @@ ProcessMemory process_memory() {
   // statm: size resident shared text lib data dt, in pages.
   std::ifstream statm("/proc/self/statm");
   int64_t size_pages = 0, resident_pages = 0;
-  if (statm >> size_pages >> resident_pages)
-    m.resident_bytes = resident_pages * sysconf(_SC_PAGESIZE);
+  if (statm >> size_pages >> resident_pages) m.resident_bytes = resident_pages * sysconf(_SC_PAGESIZE);
 #if defined(__GLIBC__)
   const struct mallinfo2 info = mallinfo2();
   m.heap_in_use_bytes = static_cast<int64_t>(info.uordblks + info.hblkhd);
@@ -25,4 +24,4 @@ ProcessMemory process_memory() {
   return m;
 }
 
-} // namespace fsdyn::server
+}  // namespace fsdyn::server

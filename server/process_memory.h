@@ -10,13 +10,11 @@
 namespace fsdyn::server {
 
 struct ProcessMemory {
-  int64_t resident_bytes = -1; // /proc/self/statm; -1 where unavailable
-  int64_t heap_in_use_bytes =
-      -1; // glibc mallinfo2: uordblks + hblkhd (all arenas and mmapped blocks)
-  int64_t heap_free_bytes =
-      -1; // glibc mallinfo2: fordblks (free, still mapped)
+  int64_t resident_bytes = -1;     // /proc/self/statm; -1 where unavailable
+  int64_t heap_in_use_bytes = -1;  // glibc mallinfo2: uordblks + hblkhd (all arenas and mmapped blocks)
+  int64_t heap_free_bytes = -1;    // glibc mallinfo2: fordblks (free, still mapped)
 };
 
 ProcessMemory process_memory();
 
-} // namespace fsdyn::server
+}  // namespace fsdyn::server

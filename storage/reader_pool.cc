@@ -5,14 +5,11 @@
 namespace fsdyn::storage::detail {
 
 ReaderPool::Lease::~Lease() {
-  if (db_)
-    pool_->give_back(std::move(db_));
+  if (db_) pool_->give_back(std::move(db_));
 }
 
-ReaderPool::ReaderPool(std::string path, std::chrono::milliseconds busy_timeout,
-                       int max_idle)
-    : path_(std::move(path)), busy_timeout_(busy_timeout),
-      max_idle_(static_cast<size_t>(std::max(max_idle, 0))) {}
+ReaderPool::ReaderPool(std::string path, std::chrono::milliseconds busy_timeout, int max_idle)
+    : path_(std::move(path)), busy_timeout_(busy_timeout), max_idle_(static_cast<size_t>(std::max(max_idle, 0))) {}
 
 ReaderPool::Lease ReaderPool::lease() {
   {
@@ -28,8 +25,9 @@ ReaderPool::Lease ReaderPool::lease() {
   // A small page cache: readers mostly stream chunk blobs once (their pages are
   // not reused), and every fresh cache page costs page faults; the hot b-tree
   // interior pages fit easily in 2 MiB.
-  db->exec("PRAGMA query_only = ON; PRAGMA foreign_keys = ON; PRAGMA "
-           "cache_size = -2048");
+  db->exec(
+      "PRAGMA query_only = ON; PRAGMA foreign_keys = ON; PRAGMA "
+      "cache_size = -2048");
   return Lease(this, std::move(db));
 }
 
@@ -47,4 +45,4 @@ void ReaderPool::give_back(std::unique_ptr<Db> db) {
   idle_.push_back(std::move(db));
 }
 
-} // namespace fsdyn::storage::detail
+}  // namespace fsdyn::storage::detail

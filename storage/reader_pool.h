@@ -21,29 +21,27 @@
 namespace fsdyn::storage::detail {
 
 class ReaderPool {
-public:
+ public:
   class Lease {
-  public:
-    Lease(ReaderPool *pool, std::unique_ptr<Db> db)
-        : pool_(pool), db_(std::move(db)) {}
+   public:
+    Lease(ReaderPool *pool, std::unique_ptr<Db> db) : pool_(pool), db_(std::move(db)) {}
     ~Lease();
     Lease(Lease &&) = default;
     Db &operator*() { return *db_; }
     Db *operator->() { return db_.get(); }
 
-  private:
+   private:
     ReaderPool *pool_;
     std::unique_ptr<Db> db_;
   };
 
-  ReaderPool(std::string path, std::chrono::milliseconds busy_timeout,
-             int max_idle);
+  ReaderPool(std::string path, std::chrono::milliseconds busy_timeout, int max_idle);
   // Throws SqlError if a new connection cannot be opened.
   Lease lease();
   // Connections open and idle now (the peak number of concurrent readers).
   size_t idle_connections();
 
-private:
+ private:
   void give_back(std::unique_ptr<Db> db);
 
   const std::string path_;
@@ -53,4 +51,4 @@ private:
   std::vector<std::unique_ptr<Db>> idle_;
 };
 
-} // namespace fsdyn::storage::detail
+}  // namespace fsdyn::storage::detail

@@ -18,14 +18,13 @@
 //  - clients that disconnect mid-stream (gRPC cancel, HTTP close) leave no
 //  stream open on the server
 //    (/metrics fsdyn_streams_open returns to 0) and the server keeps serving.
+#include <gtest/gtest.h>
+#include <httplib.h>
 #include <sqlite3.h>
 
 #include <map>
 #include <regex>
 #include <thread>
-
-#include <gtest/gtest.h>
-#include <httplib.h>
 
 #include "tests/integration/harness.h"
 #include "tests/integration/integrity_check.h"
@@ -44,15 +43,13 @@ using RunMsg = fsdyn::v1::Run;
 std::string error_metadata(const RunMsg &run, const std::string &key) {
   for (const auto &any : run.error().details()) {
     google::rpc::ErrorInfo info;
-    if (any.UnpackTo(&info) && info.metadata().count(key))
-      return info.metadata().at(key);
+    if (any.UnpackTo(&info) && info.metadata().count(key)) return info.metadata().at(key);
   }
   return "";
 }
 
 // Samples per channel of a run as ReadTimeHistory returns them.
-std::map<std::string, int64_t> sample_counts(Harness &h,
-                                             const std::string &id) {
+std::map<std::string, int64_t> sample_counts(Harness &h, const std::string &id) {
   fsdyn::v1::ReadTimeHistoryRequest req;
   req.set_id(id);
   fsdyn::v1::TimeHistory out;
@@ -60,14 +57,12 @@ std::map<std::string, int64_t> sample_counts(Harness &h,
   const grpc::Status s = h.conn().runs().ReadTimeHistory(ctx.get(), req, &out);
   EXPECT_TRUE(s.ok()) << s.error_message();
   std::map<std::string, int64_t> counts;
-  for (const auto &series : out.series())
-    counts[series.channel()] = series.t_size();
+  for (const auto &series : out.series()) counts[series.channel()] = series.t_size();
   return counts;
 }
 
 // The example at `rate` samples per second, running for about `wall_seconds`.
-fsdyn::v1::RunSpec heavy(Harness &h, const fsdyn::v1::Example &ex,
-                         double wall_seconds, double rate) {
+fsdyn::v1::RunSpec heavy(Harness &h, const fsdyn::v1::Example &ex, double wall_seconds, double rate) {
   fsdyn::v1::RunSpec spec = h.long_spec(ex, wall_seconds);
   spec.mutable_rig()->set_sample_rate(rate);
   return spec;
@@ -81,18 +76,14 @@ std::string create(Harness &h, const fsdyn::v1::RunSpec &spec) {
 
 int64_t metric(Harness &h, const std::string &name) {
   httplib::Client http("127.0.0.1", h.server().http_port());
-  auto res = http.Get(
-      "/metrics", {{"Authorization", std::string("Bearer ") + kAdminToken}});
-  if (!res || res->status != 200)
-    return -1;
+  auto res = http.Get("/metrics", {{"Authorization", std::string("Bearer ") + kAdminToken}});
+  if (!res || res->status != 200) return -1;
   std::smatch m;
-  if (!std::regex_search(res->body, m, std::regex("\n" + name + " (-?[0-9]+)")))
-    return -1;
+  if (!std::regex_search(res->body, m, std::regex("\n" + name + " (-?[0-9]+)"))) return -1;
   return std::stoll(m[1]);
 }
 
-TEST(FaultTest,
-     SigkillDuringHeavyIngestionLosesNoCommittedSampleAndLeavesNoRunStuck) {
+TEST(FaultTest, SigkillDuringHeavyIngestionLosesNoCommittedSampleAndLeavesNoRunStuck) {
   Harness h({"--token", kAdminToken}, 2);
   ASSERT_TRUE(h.start());
   FSDYN_REQUIRE_KIND(h, "rig", ex);
@@ -100,26 +91,19 @@ TEST(FaultTest,
   // are killed mid-write.
   std::vector<std::string> ids;
   std::map<std::string, std::map<std::string, int64_t>> committed;
-  const fsdyn::v1::RunSpec short_spec = heavy(h, ex, 0.3, 1000),
-                           long_spec = heavy(h, ex, 3.0, 1000);
-  for (int i = 0; i < 3; ++i)
-    ids.push_back(create(h, short_spec));
-  for (const auto &id : ids)
-    ASSERT_EQ(h.wait_terminal(id, 60).state(), RunMsg::SUCCEEDED);
-  for (const auto &id : ids)
-    committed[id] = sample_counts(h, id);
+  const fsdyn::v1::RunSpec short_spec = heavy(h, ex, 0.3, 1000), long_spec = heavy(h, ex, 3.0, 1000);
+  for (int i = 0; i < 3; ++i) ids.push_back(create(h, short_spec));
+  for (const auto &id : ids) ASSERT_EQ(h.wait_terminal(id, 60).state(), RunMsg::SUCCEEDED);
+  for (const auto &id : ids) committed[id] = sample_counts(h, id);
   const std::string l1 = create(h, long_spec), l2 = create(h, long_spec);
   ids.push_back(l1);
   ids.push_back(l2);
   for (int i = 0; i < 1000; ++i) {
     const RunMsg a = h.get(l1), b = h.get(l2);
-    if (a.state() == RunMsg::RUNNING && a.last_seq() > 0 &&
-        b.state() == RunMsg::RUNNING && b.last_seq() > 0)
-      break;
+    if (a.state() == RunMsg::RUNNING && a.last_seq() > 0 && b.state() == RunMsg::RUNNING && b.last_seq() > 0) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  ASSERT_EQ(h.get(l1).state(), RunMsg::RUNNING)
-      << "the long runs must be mid-write at the kill";
+  ASSERT_EQ(h.get(l1).state(), RunMsg::RUNNING) << "the long runs must be mid-write at the kill";
   ASSERT_EQ(h.get(l2).state(), RunMsg::RUNNING);
   h.server().kill_hard();
 
@@ -127,21 +111,17 @@ TEST(FaultTest,
   ASSERT_TRUE(h.start());
   for (const auto &[id, counts] : committed) {
     const auto after = sample_counts(h, id);
-    EXPECT_EQ(after, counts)
-        << "run " << id << " lost samples it had committed";
-    for (const auto &[channel, n] : counts)
-      EXPECT_GT(n, 0) << channel;
+    EXPECT_EQ(after, counts) << "run " << id << " lost samples it had committed";
+    for (const auto &[channel, n] : counts) EXPECT_GT(n, 0) << channel;
   }
   int requeued = 0;
   for (const auto &id : ids) {
     const RunMsg r = h.wait_terminal(id, 120);
-    EXPECT_EQ(r.state(), RunMsg::SUCCEEDED)
-        << id << ": " << r.error().message();
+    EXPECT_EQ(r.state(), RunMsg::SUCCEEDED) << id << ": " << r.error().message();
     requeued += r.attempt() > 1;
   }
-  EXPECT_EQ(
-      requeued,
-      2); // the two runs killed mid-write ran again, the finished ones did not
+  EXPECT_EQ(requeued,
+            2);  // the two runs killed mid-write ran again, the finished ones did not
   EXPECT_EQ(integrity_check(h.db_path()), "ok");
 }
 
@@ -192,14 +172,13 @@ TEST(FaultTest, ADivergingSolverFailsOnlyItsOwnRunAndKeepsItsHistory) {
   const RunMsg failed = h.wait_terminal(diverging, 120);
   ASSERT_EQ(failed.state(), RunMsg::FAILED) << failed.error().message();
   EXPECT_EQ(error_reason(failed), "SOLVER_DIVERGED");
-  const std::string step = error_metadata(failed, "step"),
-                    time = error_metadata(failed, "time");
+  const std::string step = error_metadata(failed, "step"), time = error_metadata(failed, "time");
   ASSERT_FALSE(step.empty());
   ASSERT_FALSE(time.empty());
   EXPECT_GT(std::stoll(step), 0);
   EXPECT_NEAR(std::stod(time), std::stoll(step) * 0.01,
-              1e-6);                 // time = step x dt
-  EXPECT_LT(std::stod(time), 200.0); // it ended before end_time
+              1e-6);                  // time = step x dt
+  EXPECT_LT(std::stod(time), 200.0);  // it ended before end_time
   // What was computed up to the blow-up is stored and readable: the tip
   // velocity left the physical range.
   fsdyn::v1::ReadTimeHistoryRequest req;
@@ -229,9 +208,8 @@ TEST(FaultTest, FullDatabaseFailsTheRunCleanlyAndTheServerKeepsServing) {
   const RunMsg failed = h.wait_terminal(big, 120);
   ASSERT_EQ(failed.state(), RunMsg::FAILED);
   EXPECT_EQ(error_reason(failed), "DISK_FULL");
-  EXPECT_NE(failed.error().message().find("full"), std::string::npos)
-      << failed.error().message();
-  EXPECT_GT(failed.last_seq(), 0); // what fitted was kept
+  EXPECT_NE(failed.error().message().find("full"), std::string::npos) << failed.error().message();
+  EXPECT_GT(failed.last_seq(), 0);  // what fitted was kept
 
   // Still serving: health, reads of the failed run, lists.
   httplib::Client http("127.0.0.1", h.server().http_port());
@@ -264,8 +242,7 @@ TEST(FaultTest, ClientsThatDisconnectMidStreamLeakNoStream) {
   fsdyn::v1::StreamRunResultsRequest sr;
   sr.set_id(id);
   std::vector<std::unique_ptr<grpc::ClientContext>> ctxs;
-  std::vector<std::unique_ptr<grpc::ClientReader<fsdyn::v1::ResultChunk>>>
-      readers;
+  std::vector<std::unique_ptr<grpc::ClientReader<fsdyn::v1::ResultChunk>>> readers;
   for (int i = 0; i < 20; ++i) {
     ctxs.push_back(h.conn().context(std::chrono::milliseconds(-1)));
     readers.push_back(h.conn().runs().StreamRunResults(ctxs.back().get(), sr));
@@ -277,21 +254,18 @@ TEST(FaultTest, ClientsThatDisconnectMidStreamLeakNoStream) {
   for (int i = 0; i < 10; ++i) {
     http_clients.emplace_back([&] {
       httplib::Client http("127.0.0.1", h.server().http_port());
-      http.Get("/v1/runs/" + id + "/results:stream",
-               {{"Authorization", std::string("Bearer ") + kAdminToken}},
+      http.Get("/v1/runs/" + id + "/results:stream", {{"Authorization", std::string("Bearer ") + kAdminToken}},
                [&](const char *, size_t) {
                  ++http_started;
                  return false;
-               }); // hang up after the first bytes
+               });  // hang up after the first bytes
     });
   }
-  for (auto &t : http_clients)
-    t.join();
+  for (auto &t : http_clients) t.join();
   EXPECT_EQ(http_started.load(), 10);
   EXPECT_GE(metric(h, "fsdyn_streams_open"),
-            20); // the gRPC ones are still open
-  for (auto &c : ctxs)
-    c->TryCancel();
+            20);  // the gRPC ones are still open
+  for (auto &c : ctxs) c->TryCancel();
   readers.clear();
   ctxs.clear();
   int64_t open = -1;
@@ -299,9 +273,8 @@ TEST(FaultTest, ClientsThatDisconnectMidStreamLeakNoStream) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     open = metric(h, "fsdyn_streams_open");
   }
-  EXPECT_EQ(open, 0)
-      << "streams left open on the server after their clients went away";
-  EXPECT_EQ(h.get(id).state(), RunMsg::RUNNING); // the run itself is untouched
+  EXPECT_EQ(open, 0) << "streams left open on the server after their clients went away";
+  EXPECT_EQ(h.get(id).state(), RunMsg::RUNNING);  // the run itself is untouched
   fsdyn::v1::CancelRunRequest c;
   c.set_id(id);
   RunMsg run;
@@ -310,5 +283,5 @@ TEST(FaultTest, ClientsThatDisconnectMidStreamLeakNoStream) {
   EXPECT_EQ(h.wait_terminal(id, 30).state(), RunMsg::CANCELLED);
 }
 
-} // namespace
-} // namespace fsdyn::security
+}  // namespace
+}  // namespace fsdyn::security

@@ -9,6 +9,8 @@
 // keeps freed heap blocks mapped for reuse, solvers/common/heap_reuse.h, so RSS
 // climbs to the peak of concurrent stream buffers and stays there; a leak would
 // keep climbing.) Prints its figures.
+#include <gtest/gtest.h>
+#include <httplib.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -16,9 +18,6 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
-
-#include <gtest/gtest.h>
-#include <httplib.h>
 
 #include "tests/integration/harness.h"
 #include "tests/security/secure_server.h"
@@ -33,8 +32,7 @@ using Clock = std::chrono::steady_clock;
 double rss_mb(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/status");
   for (std::string line; std::getline(in, line);)
-    if (line.rfind("VmRSS:", 0) == 0)
-      return std::stod(line.substr(6)) / 1024.0;
+    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
   return -1;
 }
 
@@ -49,26 +47,18 @@ MemorySample scrape_memory(int http_port) {
   httplib::Client http("127.0.0.1", http_port);
   http.set_read_timeout(5);
   MemorySample m;
-  auto res = http.Get(
-      "/metrics", {{"Authorization", std::string("Bearer ") + kAdminToken}});
-  if (!res || res->status != 200)
-    return m;
+  auto res = http.Get("/metrics", {{"Authorization", std::string("Bearer ") + kAdminToken}});
+  if (!res || res->status != 200) return m;
   std::istringstream in(res->body);
   for (std::string name, line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#')
-      continue;
+    if (line.empty() || line[0] == '#') continue;
     std::istringstream fields(line);
     double value = 0;
-    if (!(fields >> name >> value))
-      continue;
-    if (name == "fsdyn_resident_bytes")
-      m.resident = value / 1048576.0;
-    if (name == "fsdyn_heap_in_use_bytes")
-      m.heap_in_use = value / 1048576.0;
-    if (name == "fsdyn_heap_free_bytes")
-      m.heap_free = value / 1048576.0;
-    if (name == "fsdyn_sqlite_memory_bytes")
-      m.sqlite = value / 1048576.0;
+    if (!(fields >> name >> value)) continue;
+    if (name == "fsdyn_resident_bytes") m.resident = value / 1048576.0;
+    if (name == "fsdyn_heap_in_use_bytes") m.heap_in_use = value / 1048576.0;
+    if (name == "fsdyn_heap_free_bytes") m.heap_free = value / 1048576.0;
+    if (name == "fsdyn_sqlite_memory_bytes") m.sqlite = value / 1048576.0;
   }
   return m;
 }
@@ -85,8 +75,7 @@ struct Tally {
       return;
     }
     ++errors;
-    if (first_errors.size() < 5)
-      first_errors.push_back(what + ": " + s.error_message());
+    if (first_errors.size() < 5) first_errors.push_back(what + ": " + s.error_message());
   }
 };
 
@@ -99,18 +88,14 @@ TEST(LoadTest, FiftyClientsForAMinute) {
   const std::string token_file = tokens_dir.path() + "/tokens";
   {
     std::ofstream out(token_file);
-    for (int i = 0; i < kClients; ++i)
-      out << "load-token-" << i << "-0123456789abcdef user" << i << " user\n";
+    for (int i = 0; i < kClients; ++i) out << "load-token-" << i << "-0123456789abcdef user" << i << " user\n";
   }
   ::chmod(token_file.c_str(), 0600);
-  Harness h({"--token-file", token_file, "--token", kAdminToken,
-             "--max-streams-per-client", "4"},
-            2);
+  Harness h({"--token-file", token_file, "--token", kAdminToken, "--max-streams-per-client", "4"}, 2);
   ASSERT_TRUE(h.start());
   FSDYN_REQUIRE_KIND(h, "rig", ex);
   fsdyn::v1::RunSpec spec = ex.spec();
-  spec.mutable_rig()->set_end_time(
-      0.5); // a small run: ~50 rows of every channel
+  spec.mutable_rig()->set_end_time(0.5);  // a small run: ~50 rows of every channel
 
   Tally tally;
   std::atomic<bool> stop{false};
@@ -139,10 +124,8 @@ TEST(LoadTest, FiftyClientsForAMinute) {
         auto reader = conn.runs().StreamRunResults(sctx.get(), sr);
         fsdyn::v1::ResultChunk c;
         int64_t n = 0;
-        while (reader->Read(&c))
-          ++n;
-        if (auto s = reader->Finish(); !s.ok())
-          tally.error("StreamRunResults", s);
+        while (reader->Read(&c)) ++n;
+        if (auto s = reader->Finish(); !s.ok()) tally.error("StreamRunResults", s);
         std::lock_guard lock(tally.mu);
         tally.streamed_chunks += n;
         streamed = true;
@@ -154,17 +137,13 @@ TEST(LoadTest, FiftyClientsForAMinute) {
         auto gctx = conn.context();
         const auto t0 = Clock::now();
         const grpc::Status s = conn.runs().GetRun(gctx.get(), g, &got);
-        const double ms =
-            std::chrono::duration<double, std::milli>(Clock::now() - t0)
-                .count();
-        if (!s.ok())
-          tally.error("GetRun", s);
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        if (!s.ok()) tally.error("GetRun", s);
         {
           std::lock_guard lock(tally.mu);
           tally.get_ms.push_back(ms);
         }
-        if (fsdyn::integration::is_terminal(got.state()))
-          break;
+        if (fsdyn::integration::is_terminal(got.state())) break;
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
       }
       streamer.join();
@@ -172,8 +151,7 @@ TEST(LoadTest, FiftyClientsForAMinute) {
       lr.set_page_size(10);
       fsdyn::v1::ListRunsResponse list;
       auto lctx = conn.context();
-      if (auto s = conn.runs().ListRuns(lctx.get(), lr, &list); !s.ok())
-        tally.error("ListRuns", s);
+      if (auto s = conn.runs().ListRuns(lctx.get(), lr, &list); !s.ok()) tally.error("ListRuns", s);
       std::lock_guard lock(tally.mu);
       ++tally.runs;
       ++tally.lists;
@@ -181,59 +159,48 @@ TEST(LoadTest, FiftyClientsForAMinute) {
   };
 
   std::vector<std::thread> threads;
-  for (int i = 0; i < kClients; ++i)
-    threads.emplace_back(client, i);
+  for (int i = 0; i < kClients; ++i) threads.emplace_back(client, i);
   const double rss_start = rss_mb(h.server().pid());
-  std::vector<double> rss; // every 5 s
+  std::vector<double> rss;  // every 5 s
   std::vector<MemorySample> split;
   const auto begin = Clock::now();
-  while (std::chrono::duration<double>(Clock::now() - begin).count() <
-         seconds) {
-    std::this_thread::sleep_for(
-        std::chrono::duration<double>(std::min(5.0, seconds / 12)));
+  while (std::chrono::duration<double>(Clock::now() - begin).count() < seconds) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::min(5.0, seconds / 12)));
     rss.push_back(rss_mb(h.server().pid()));
     split.push_back(scrape_memory(h.server().http_port()));
   }
   stop = true;
-  for (auto &t : threads)
-    t.join();
+  for (auto &t : threads) t.join();
   const double rss_half = rss[rss.size() / 2 - 1], rss_after = rss.back();
 
   std::sort(tally.get_ms.begin(), tally.get_ms.end());
   auto pct = [&](double p) {
-    return tally.get_ms.empty() ? -1
-                                : tally.get_ms[static_cast<size_t>(
-                                      p * (tally.get_ms.size() - 1))];
+    return tally.get_ms.empty() ? -1 : tally.get_ms[static_cast<size_t>(p * (tally.get_ms.size() - 1))];
   };
   std::printf(
       "load: clients=%d duration=%.0f s runs=%lld (%.1f/s) "
       "chunks_streamed=%lld getrun_calls=%zu p50=%.2f ms p99=%.2f ms "
       "max=%.2f ms lists=%lld refusals=%lld errors=%lld rss_start=%.1f MB "
       "rss_half=%.1f MB rss_after=%.1f MB (anchor: p99 < 50 ms)\n",
-      kClients, seconds, static_cast<long long>(tally.runs),
-      tally.runs / seconds, static_cast<long long>(tally.streamed_chunks),
-      tally.get_ms.size(), pct(0.5), pct(0.99), pct(1.0),
-      static_cast<long long>(tally.lists),
-      static_cast<long long>(tally.refusals),
-      static_cast<long long>(tally.errors), rss_start, rss_half, rss_after);
+      kClients, seconds, static_cast<long long>(tally.runs), tally.runs / seconds,
+      static_cast<long long>(tally.streamed_chunks), tally.get_ms.size(), pct(0.5), pct(0.99), pct(1.0),
+      static_cast<long long>(tally.lists), static_cast<long long>(tally.refusals), static_cast<long long>(tally.errors),
+      rss_start, rss_half, rss_after);
   std::printf("load: rss every %.0f s:", std::min(5.0, seconds / 12));
-  for (double r : rss)
-    std::printf(" %.0f", r);
+  for (double r : rss) std::printf(" %.0f", r);
   std::printf(" MB\n");
-  std::printf("load: memory split every %.0f s (resident/heap in use/heap "
-              "free/sqlite MB):",
-              std::min(5.0, seconds / 12));
-  for (const auto &m : split)
-    std::printf(" %.0f/%.0f/%.0f/%.1f", m.resident, m.heap_in_use, m.heap_free,
-                m.sqlite);
+  std::printf(
+      "load: memory split every %.0f s (resident/heap in use/heap "
+      "free/sqlite MB):",
+      std::min(5.0, seconds / 12));
+  for (const auto &m : split) std::printf(" %.0f/%.0f/%.0f/%.1f", m.resident, m.heap_in_use, m.heap_free, m.sqlite);
   std::printf("\n");
-  for (const auto &e : tally.first_errors)
-    std::printf("load: error %s\n", e.c_str());
+  for (const auto &e : tally.first_errors) std::printf("load: error %s\n", e.c_str());
   EXPECT_EQ(tally.errors, 0);
   EXPECT_GT(tally.runs, kClients);
   EXPECT_LT(pct(0.99), 50.0);
   EXPECT_LT(rss_after, rss_half * 1.10 + 8.0);
 }
 
-} // namespace
-} // namespace fsdyn::security
+}  // namespace
+}  // namespace fsdyn::security

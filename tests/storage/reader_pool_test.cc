@@ -2,11 +2,12 @@
 // stable): every connection stays open for reuse, but those returned beyond max_idle release their page
 // caches. References: after a peak of 12 readers that each filled a 2 MiB cache, with max_idle 2, at least
 // half of the memory the peak took is returned, and later leases reuse the open connections.
+#include "storage/reader_pool.h"
+
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "storage/reader_pool.h"
 #include "temp_db.h"
 
 namespace fsdyn::storage {
