@@ -22,12 +22,9 @@ ReaderPool::Lease ReaderPool::lease() {
   }
   auto db = std::make_unique<Db>(path_, false);
   sqlite3_busy_timeout(db->raw(), static_cast<int>(busy_timeout_.count()));
-  // A small page cache: readers mostly stream chunk blobs once (their pages are
-  // not reused), and every fresh cache page costs page faults; the hot b-tree
-  // interior pages fit easily in 2 MiB.
-  db->exec(
-      "PRAGMA query_only = ON; PRAGMA foreign_keys = ON; PRAGMA "
-      "cache_size = -2048");
+  // A small page cache: readers mostly stream chunk blobs once (their pages are not reused), and every fresh
+  // cache page costs page faults; the hot b-tree interior pages fit easily in 2 MiB.
+  db->exec("PRAGMA query_only = ON; PRAGMA foreign_keys = ON; PRAGMA cache_size = -2048");
   return Lease(this, std::move(db));
 }
 

@@ -1,12 +1,10 @@
-// A ReaderPool hands out read connections to the store's database, one per
-// concurrent reader thread, reusing idle ones (DESIGN.md "Storage": readers use
-// their own connections with busy_timeout).
+// A ReaderPool hands out read connections to the store's database, one per concurrent reader thread,
+// reusing idle ones (DESIGN.md "Storage": readers use their own connections with busy_timeout).
 //
-// Invariants: a leased connection is used by one thread until the lease ends;
-// each connection has query_only set, so a reader can never write. The pool
-// grows to the peak number of concurrent readers, but at most max_idle idle
-// connections keep their page caches: one returned beyond them has its cache
-// released (sqlite3_db_release_memory), so SQLite's memory stays bounded.
+// Invariants: a leased connection is used by one thread until the lease ends; each connection has
+// query_only set, so a reader can never write. The pool grows to the peak number of concurrent readers, but
+// at most max_idle idle connections keep their page caches: one returned beyond them has its cache released
+// (sqlite3_db_release_memory), so SQLite's memory stays bounded.
 // Thread safety: lease() from any thread.
 #pragma once
 
@@ -24,14 +22,14 @@ class ReaderPool {
  public:
   class Lease {
    public:
-    Lease(ReaderPool *pool, std::unique_ptr<Db> db) : pool_(pool), db_(std::move(db)) {}
+    Lease(ReaderPool* pool, std::unique_ptr<Db> db) : pool_(pool), db_(std::move(db)) {}
     ~Lease();
-    Lease(Lease &&) = default;
-    Db &operator*() { return *db_; }
-    Db *operator->() { return db_.get(); }
+    Lease(Lease&&) = default;
+    Db& operator*() { return *db_; }
+    Db* operator->() { return db_.get(); }
 
    private:
-    ReaderPool *pool_;
+    ReaderPool* pool_;
     std::unique_ptr<Db> db_;
   };
 
