@@ -334,31 +334,24 @@ void HttpGateway::install_routes() {
   s.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
     const auto& c = service_.counters();
     std::string m;
-    m += "# HELP fsdyn_runs_created_total Runs accepted by CreateRun.\n# TYPE fsdyn_runs_created_total counter\n";
-    m += "fsdyn_runs_created_total " + std::to_string(c.runs_created.load()) + "\n";
-    m += "# HELP fsdyn_runs_rejected_total CreateRun calls refused (invalid spec or limits).\n# TYPE fsdyn_runs_rejected_total counter\n";
-    m += "fsdyn_runs_rejected_total " + std::to_string(c.runs_rejected.load()) + "\n";
-    m += "# HELP fsdyn_samples_streamed_total Samples sent on result streams.\n# TYPE fsdyn_samples_streamed_total counter\n";
-    m += "fsdyn_samples_streamed_total " + std::to_string(c.samples_streamed.load()) + "\n";
-    m += "# HELP fsdyn_runs_running Runs executing now.\n# TYPE fsdyn_runs_running gauge\n";
-    m += "fsdyn_runs_running " + std::to_string(executor_.running_count()) + "\n";
-    m += "# HELP fsdyn_workers Worker threads.\n# TYPE fsdyn_workers gauge\n";
-    m += "fsdyn_workers " + std::to_string(executor_.worker_count()) + "\n";
-    m += "# HELP fsdyn_streams_open Result streams open now.\n# TYPE fsdyn_streams_open gauge\n";
-    m += "fsdyn_streams_open " + std::to_string(service_.open_streams()) + "\n";
-    m += "# HELP fsdyn_limit_refusals_total Calls refused by a per-user or per-client limit.\n# TYPE fsdyn_limit_refusals_total counter\n";
-    m += "fsdyn_limit_refusals_total " + std::to_string(c.limit_refusals.load()) + "\n";
-    m += "# HELP fsdyn_http_unauthenticated_total HTTP requests refused for a missing or unknown token.\n# TYPE fsdyn_http_unauthenticated_total counter\n";
-    m += "fsdyn_http_unauthenticated_total " + std::to_string(c.calls_unauthenticated.load()) + "\n";
+    // One metric in the Prometheus text format: its HELP and TYPE lines, then its value.
+    auto add = [&m](const char* name, const char* type, const char* help, int64_t value) {
+      m += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n";
+      m += std::string(name) + " " + std::to_string(value) + "\n";
+    };
+    add("fsdyn_runs_created_total", "counter", "Runs accepted by CreateRun.", c.runs_created.load());
+    add("fsdyn_runs_rejected_total", "counter", "CreateRun calls refused (invalid spec or limits).", c.runs_rejected.load());
+    add("fsdyn_samples_streamed_total", "counter", "Samples sent on result streams.", c.samples_streamed.load());
+    add("fsdyn_runs_running", "gauge", "Runs executing now.", executor_.running_count());
+    add("fsdyn_workers", "gauge", "Worker threads.", executor_.worker_count());
+    add("fsdyn_streams_open", "gauge", "Result streams open now.", service_.open_streams());
+    add("fsdyn_limit_refusals_total", "counter", "Calls refused by a per-user or per-client limit.", c.limit_refusals.load());
+    add("fsdyn_http_unauthenticated_total", "counter", "HTTP requests refused for a missing or unknown token.", c.calls_unauthenticated.load());
     const ProcessMemory mem = process_memory();
-    m += "# HELP fsdyn_resident_bytes Resident set of the server process.\n# TYPE fsdyn_resident_bytes gauge\n";
-    m += "fsdyn_resident_bytes " + std::to_string(mem.resident_bytes) + "\n";
-    m += "# HELP fsdyn_heap_in_use_bytes Heap allocated and not freed (all malloc arenas).\n# TYPE fsdyn_heap_in_use_bytes gauge\n";
-    m += "fsdyn_heap_in_use_bytes " + std::to_string(mem.heap_in_use_bytes) + "\n";
-    m += "# HELP fsdyn_heap_free_bytes Heap freed but kept mapped by the allocator for reuse.\n# TYPE fsdyn_heap_free_bytes gauge\n";
-    m += "fsdyn_heap_free_bytes " + std::to_string(mem.heap_free_bytes) + "\n";
-    m += "# HELP fsdyn_sqlite_memory_bytes Heap held by SQLite (page caches, statements), part of heap in use.\n# TYPE fsdyn_sqlite_memory_bytes gauge\n";
-    m += "fsdyn_sqlite_memory_bytes " + std::to_string(storage::sqlite_memory_bytes()) + "\n";
+    add("fsdyn_resident_bytes", "gauge", "Resident set of the server process.", mem.resident_bytes);
+    add("fsdyn_heap_in_use_bytes", "gauge", "Heap allocated and not freed (all malloc arenas).", mem.heap_in_use_bytes);
+    add("fsdyn_heap_free_bytes", "gauge", "Heap freed but kept mapped by the allocator for reuse.", mem.heap_free_bytes);
+    add("fsdyn_sqlite_memory_bytes", "gauge", "Heap held by SQLite (page caches, statements), part of heap in use.", storage::sqlite_memory_bytes());
     res.set_content(m, "text/plain; version=0.0.4");
   });
 }

@@ -20,7 +20,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SEC_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(fsdyn_security_helpers STATIC secure_server.cc)
-target_link_libraries(fsdyn_security_helpers PUBLIC fsdyn_integration_harness GTest::gtest)
+target_link_libraries(fsdyn_security_helpers PUBLIC fsdyn_integration_harness GTest::gtest PRIVATE PkgConfig::SEC_HTTPLIB)
 
 add_executable(security_integration_tests auth_test.cc tls_test.cc limits_test.cc fault_test.cc)
 target_link_libraries(security_integration_tests PRIVATE fsdyn_security_helpers GTest::gtest_main

@@ -23,7 +23,6 @@
 #include <sqlite3.h>
 
 #include <map>
-#include <regex>
 #include <thread>
 
 #include "tests/integration/harness.h"
@@ -40,8 +39,8 @@ using fsdyn::integration::is_terminal;
 using RunMsg = fsdyn::v1::Run;
 
 // The ErrorInfo metadata entry `key` of a finished run ("" if absent).
-std::string error_metadata(const RunMsg &run, const std::string &key) {
-  for (const auto &any : run.error().details()) {
+std::string error_metadata(const RunMsg& run, const std::string& key) {
+  for (const auto& any : run.error().details()) {
     google::rpc::ErrorInfo info;
     if (any.UnpackTo(&info) && info.metadata().count(key)) return info.metadata().at(key);
   }
@@ -49,7 +48,7 @@ std::string error_metadata(const RunMsg &run, const std::string &key) {
 }
 
 // Samples per channel of a run as ReadTimeHistory returns them.
-std::map<std::string, int64_t> sample_counts(Harness &h, const std::string &id) {
+std::map<std::string, int64_t> sample_counts(Harness& h, const std::string& id) {
   fsdyn::v1::ReadTimeHistoryRequest req;
   req.set_id(id);
   fsdyn::v1::TimeHistory out;
@@ -57,30 +56,27 @@ std::map<std::string, int64_t> sample_counts(Harness &h, const std::string &id) 
   const grpc::Status s = h.conn().runs().ReadTimeHistory(ctx.get(), req, &out);
   EXPECT_TRUE(s.ok()) << s.error_message();
   std::map<std::string, int64_t> counts;
-  for (const auto &series : out.series()) counts[series.channel()] = series.t_size();
+  for (const auto& series : out.series()) counts[series.channel()] = series.t_size();
   return counts;
 }
 
 // The example at `rate` samples per second, running for about `wall_seconds`.
-fsdyn::v1::RunSpec heavy(Harness &h, const fsdyn::v1::Example &ex, double wall_seconds, double rate) {
+fsdyn::v1::RunSpec heavy(Harness& h, const fsdyn::v1::Example& ex, double wall_seconds, double rate) {
   fsdyn::v1::RunSpec spec = h.long_spec(ex, wall_seconds);
   spec.mutable_rig()->set_sample_rate(rate);
   return spec;
 }
 
-std::string create(Harness &h, const fsdyn::v1::RunSpec &spec) {
+std::string create(Harness& h, const fsdyn::v1::RunSpec& spec) {
   fsdyn::v1::CreateRunRequest r;
   *r.mutable_spec() = spec;
   return h.create(r).id();
 }
 
-int64_t metric(Harness &h, const std::string &name) {
-  httplib::Client http("127.0.0.1", h.server().http_port());
-  auto res = http.Get("/metrics", {{"Authorization", std::string("Bearer ") + kAdminToken}});
-  if (!res || res->status != 200) return -1;
-  std::smatch m;
-  if (!std::regex_search(res->body, m, std::regex("\n" + name + " (-?[0-9]+)"))) return -1;
-  return std::stoll(m[1]);
+int64_t metric(Harness& h, const std::string& name) {
+  const auto all = read_metrics(h.server().http_port());
+  const auto it = all.find(name);
+  return it == all.end() ? -1 : it->second;
 }
 
 TEST(FaultTest, SigkillDuringHeavyIngestionLosesNoCommittedSampleAndLeavesNoRunStuck) {
@@ -93,8 +89,8 @@ TEST(FaultTest, SigkillDuringHeavyIngestionLosesNoCommittedSampleAndLeavesNoRunS
   std::map<std::string, std::map<std::string, int64_t>> committed;
   const fsdyn::v1::RunSpec short_spec = heavy(h, ex, 0.3, 1000), long_spec = heavy(h, ex, 3.0, 1000);
   for (int i = 0; i < 3; ++i) ids.push_back(create(h, short_spec));
-  for (const auto &id : ids) ASSERT_EQ(h.wait_terminal(id, 60).state(), RunMsg::SUCCEEDED);
-  for (const auto &id : ids) committed[id] = sample_counts(h, id);
+  for (const auto& id : ids) ASSERT_EQ(h.wait_terminal(id, 60).state(), RunMsg::SUCCEEDED);
+  for (const auto& id : ids) committed[id] = sample_counts(h, id);
   const std::string l1 = create(h, long_spec), l2 = create(h, long_spec);
   ids.push_back(l1);
   ids.push_back(l2);
@@ -109,13 +105,13 @@ TEST(FaultTest, SigkillDuringHeavyIngestionLosesNoCommittedSampleAndLeavesNoRunS
 
   EXPECT_EQ(integrity_check(h.db_path()), "ok");
   ASSERT_TRUE(h.start());
-  for (const auto &[id, counts] : committed) {
+  for (const auto& [id, counts] : committed) {
     const auto after = sample_counts(h, id);
     EXPECT_EQ(after, counts) << "run " << id << " lost samples it had committed";
-    for (const auto &[channel, n] : counts) EXPECT_GT(n, 0) << channel;
+    for (const auto& [channel, n] : counts) EXPECT_GT(n, 0) << channel;
   }
   int requeued = 0;
-  for (const auto &id : ids) {
+  for (const auto& id : ids) {
     const RunMsg r = h.wait_terminal(id, 120);
     EXPECT_EQ(r.state(), RunMsg::SUCCEEDED) << id << ": " << r.error().message();
     requeued += r.attempt() > 1;
@@ -131,20 +127,20 @@ TEST(FaultTest, SigkillDuringHeavyIngestionLosesNoCommittedSampleAndLeavesNoRunS
 fsdyn::v1::RunSpec diverging_flex_spec() {
   fsdyn::v1::RunSpec spec;
   spec.set_title("diverging beam");
-  auto *f = spec.mutable_flex();
-  auto *beam = f->add_beams();
+  auto* f = spec.mutable_flex();
+  auto* beam = f->add_beams();
   beam->set_name("beam");
   beam->mutable_axis()->set_x(1);
   beam->mutable_y_axis()->set_y(1);
   beam->set_length(10);
   beam->set_elements(4);
-  auto *section = beam->mutable_section();
+  auto* section = beam->mutable_section();
   section->set_youngs_modulus(7e10);
   section->set_density(3000);
   section->set_area(4e-4);
   section->set_iyy(2e-7);
   section->set_izz(2e-7);
-  auto *joint = f->add_joints();
+  auto* joint = f->add_joints();
   joint->set_type(fsdyn::v1::FlexJoint::CLAMP);
   joint->set_child("beam");
   joint->add_parents("hub");
@@ -188,7 +184,7 @@ TEST(FaultTest, ADivergingSolverFailsOnlyItsOwnRunAndKeepsItsHistory) {
   auto ctx = h.conn().context(std::chrono::milliseconds(30000));
   ASSERT_TRUE(h.conn().runs().ReadTimeHistory(ctx.get(), req, &history).ok());
   ASSERT_EQ(history.series_size(), 1);
-  const auto &tip = history.series(0);
+  const auto& tip = history.series(0);
   ASSERT_GT(tip.t_size(), 10);
   EXPECT_LE(tip.t(tip.t_size() - 1), std::stod(time) + 1e-9);
   EXPECT_GT(std::abs(tip.values(tip.values_size() - 1)), 100.0);
@@ -255,17 +251,17 @@ TEST(FaultTest, ClientsThatDisconnectMidStreamLeakNoStream) {
     http_clients.emplace_back([&] {
       httplib::Client http("127.0.0.1", h.server().http_port());
       http.Get("/v1/runs/" + id + "/results:stream", {{"Authorization", std::string("Bearer ") + kAdminToken}},
-               [&](const char *, size_t) {
+               [&](const char*, size_t) {
                  ++http_started;
                  return false;
                });  // hang up after the first bytes
     });
   }
-  for (auto &t : http_clients) t.join();
+  for (auto& t : http_clients) t.join();
   EXPECT_EQ(http_started.load(), 10);
   EXPECT_GE(metric(h, "fsdyn_streams_open"),
             20);  // the gRPC ones are still open
-  for (auto &c : ctxs) c->TryCancel();
+  for (auto& c : ctxs) c->TryCancel();
   readers.clear();
   ctxs.clear();
   int64_t open = -1;

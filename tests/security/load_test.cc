@@ -10,13 +10,11 @@
 // climbs to the peak of concurrent stream buffers and stays there; a leak would
 // keep climbing.) Prints its figures.
 #include <gtest/gtest.h>
-#include <httplib.h>
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <fstream>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "tests/integration/harness.h"
@@ -44,23 +42,13 @@ struct MemorySample {
 };
 
 MemorySample scrape_memory(int http_port) {
-  httplib::Client http("127.0.0.1", http_port);
-  http.set_read_timeout(5);
-  MemorySample m;
-  auto res = http.Get("/metrics", {{"Authorization", std::string("Bearer ") + kAdminToken}});
-  if (!res || res->status != 200) return m;
-  std::istringstream in(res->body);
-  for (std::string name, line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    double value = 0;
-    if (!(fields >> name >> value)) continue;
-    if (name == "fsdyn_resident_bytes") m.resident = value / 1048576.0;
-    if (name == "fsdyn_heap_in_use_bytes") m.heap_in_use = value / 1048576.0;
-    if (name == "fsdyn_heap_free_bytes") m.heap_free = value / 1048576.0;
-    if (name == "fsdyn_sqlite_memory_bytes") m.sqlite = value / 1048576.0;
-  }
-  return m;
+  const auto all = read_metrics(http_port);
+  auto mb = [&](const char* name) {
+    const auto it = all.find(name);
+    return it == all.end() ? -1.0 : it->second / 1048576.0;
+  };
+  return {mb("fsdyn_resident_bytes"), mb("fsdyn_heap_in_use_bytes"), mb("fsdyn_heap_free_bytes"),
+          mb("fsdyn_sqlite_memory_bytes")};
 }
 
 struct Tally {
@@ -68,7 +56,7 @@ struct Tally {
   std::vector<double> get_ms;
   int64_t runs = 0, streamed_chunks = 0, lists = 0, refusals = 0, errors = 0;
   std::vector<std::string> first_errors;
-  void error(const std::string &what, const grpc::Status &s) {
+  void error(const std::string& what, const grpc::Status& s) {
     std::lock_guard lock(mu);
     if (s.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED) {
       ++refusals;
@@ -80,7 +68,7 @@ struct Tally {
 };
 
 TEST(LoadTest, FiftyClientsForAMinute) {
-  const char *env = std::getenv("FSDYN_LOAD_SECONDS");
+  const char* env = std::getenv("FSDYN_LOAD_SECONDS");
   const double seconds = env ? std::stod(env) : 60.0;
   constexpr int kClients = 50;
   TempDir tokens_dir;
@@ -170,7 +158,7 @@ TEST(LoadTest, FiftyClientsForAMinute) {
     split.push_back(scrape_memory(h.server().http_port()));
   }
   stop = true;
-  for (auto &t : threads) t.join();
+  for (auto& t : threads) t.join();
   const double rss_half = rss[rss.size() / 2 - 1], rss_after = rss.back();
 
   std::sort(tally.get_ms.begin(), tally.get_ms.end());
@@ -193,9 +181,9 @@ TEST(LoadTest, FiftyClientsForAMinute) {
       "load: memory split every %.0f s (resident/heap in use/heap "
       "free/sqlite MB):",
       std::min(5.0, seconds / 12));
-  for (const auto &m : split) std::printf(" %.0f/%.0f/%.0f/%.1f", m.resident, m.heap_in_use, m.heap_free, m.sqlite);
+  for (const auto& m : split) std::printf(" %.0f/%.0f/%.0f/%.1f", m.resident, m.heap_in_use, m.heap_free, m.sqlite);
   std::printf("\n");
-  for (const auto &e : tally.first_errors) std::printf("load: error %s\n", e.c_str());
+  for (const auto& e : tally.first_errors) std::printf("load: error %s\n", e.c_str());
   EXPECT_EQ(tally.errors, 0);
   EXPECT_GT(tally.runs, kClients);
   EXPECT_LT(pct(0.99), 50.0);

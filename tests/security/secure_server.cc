@@ -1,15 +1,15 @@
 #include "tests/security/secure_server.h"
 
+#include <gtest/gtest.h>
+#include <httplib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
-
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
+#include <sstream>
 
 namespace fsdyn::security {
 
@@ -56,15 +56,15 @@ bool issue(const std::string& dir, const std::string& name, const std::string& s
            const std::string& ext, std::string* error) {
   const std::string key = dir + "/" + name + ".key", pem = dir + "/" + name + ".pem";
   if (ca.empty()) {
-    return openssl({"req", "-x509", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes", "-keyout", key,
-                    "-out", pem, "-days", "2", "-subj", subject, "-addext", "basicConstraints=critical,CA:TRUE",
+    return openssl({"req", "-x509", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes", "-keyout",
+                    key, "-out", pem, "-days", "2", "-subj", subject, "-addext", "basicConstraints=critical,CA:TRUE",
                     "-addext", "keyUsage=critical,keyCertSign,cRLSign"},
                    dir, error);
   }
   const std::string csr = dir + "/" + name + ".csr", extfile = dir + "/" + name + ".ext";
   std::ofstream(extfile) << ext << "\n";
-  return openssl({"req", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes", "-keyout", key, "-out", csr,
-                  "-subj", subject},
+  return openssl({"req", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes", "-keyout", key, "-out",
+                  csr, "-subj", subject},
                  dir, error) &&
          openssl({"x509", "-req", "-in", csr, "-CA", dir + "/" + ca + ".pem", "-CAkey", dir + "/" + ca + ".key",
                   "-CAcreateserial", "-out", pem, "-days", "2", "-extfile", extfile},
@@ -84,13 +84,14 @@ bool make_pki(const std::string& base, Pki* pki, std::string* error) {
       !issue(dir, "other_ca", "/CN=rogue CA", "", "", error) ||
       !issue(dir, "other_client", "/CN=mallory", "other_ca", client_ext, error))
     return false;
-  *pki = Pki{dir + "/ca.pem",     dir + "/server.pem",       dir + "/server.key",      dir + "/client.pem",
-             dir + "/client.key", dir + "/other_ca.pem",     dir + "/other_client.pem", dir + "/other_client.key"};
+  *pki = Pki{dir + "/ca.pem",     dir + "/server.pem",   dir + "/server.key",       dir + "/client.pem",
+             dir + "/client.key", dir + "/other_ca.pem", dir + "/other_client.pem", dir + "/other_client.key"};
   return true;
 }
 
-std::unique_ptr<fsdyn::client::Connection> connect(const fsdyn::integration::ServerProcess& server, const std::string& token,
-                                                   const std::string& ca_file, const std::string& cert, const std::string& key) {
+std::unique_ptr<fsdyn::client::Connection> connect(const fsdyn::integration::ServerProcess& server,
+                                                   const std::string& token, const std::string& ca_file,
+                                                   const std::string& cert, const std::string& key) {
   fsdyn::client::ConnectionOptions o;
   o.address = server.grpc_address();
   o.token = token;
@@ -109,6 +110,23 @@ std::string create_example(fsdyn::client::Connection& conn, const std::string& e
   const grpc::Status s = conn.runs().CreateRun(ctx.get(), r, &run);
   EXPECT_TRUE(s.ok()) << s.error_message();
   return run.id();
+}
+
+std::map<std::string, int64_t> read_metrics(int http_port) {
+  httplib::Client http("127.0.0.1", http_port);
+  http.set_read_timeout(5);
+  std::map<std::string, int64_t> out;
+  auto res = http.Get("/metrics", {{"Authorization", std::string("Bearer ") + kAdminToken}});
+  if (!res || res->status != 200) return out;
+  std::istringstream in(res->body);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;  // HELP and TYPE lines
+    std::istringstream fields(line);
+    std::string name;
+    int64_t value = 0;
+    if (fields >> name >> value) out[name] = value;
+  }
+  return out;
 }
 
 }  // namespace fsdyn::security

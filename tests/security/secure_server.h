@@ -5,6 +5,8 @@
 // Thread safety: one instance per test.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -36,5 +38,8 @@ std::unique_ptr<fsdyn::client::Connection> connect(const fsdyn::integration::Ser
 
 // The Run of a CreateRun of a built-in example as `conn`'s user; fails the test on error.
 std::string create_example(fsdyn::client::Connection& conn, const std::string& example = "rig/seed_nominal");
+
+// The server's /metrics (read with the admin token) as name -> value; empty when it cannot be read.
+std::map<std::string, int64_t> read_metrics(int http_port);
 
 }  // namespace fsdyn::security
