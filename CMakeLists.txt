@@ -79,6 +79,8 @@ function(fsdyn_add_bench_dir dir)
   endwhile()
 endfunction()
 
+# What every layer shares: Status, StatusOr, FieldViolation (standard library only).
+add_subdirectory(base)
 # Shared solver infrastructure: SolverContext, FieldViolations, rotations, ODE integrators.
 add_subdirectory(solvers/common)
 if(FSDYN_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/common/CMakeLists.txt)

@@ -56,9 +56,9 @@ storage::Status OwnerScopedStore::insert_run(const storage::RunRecord& run, std:
   return st;
 }
 
-std::optional<storage::RunRecord> OwnerScopedStore::get_run(const std::string& id) {
+storage::StatusOr<storage::RunRecord> OwnerScopedStore::get_run(const std::string& id) {
   auto rec = base_.get_run(id);
-  if (rec && !may_see_owner(rec->owner)) return std::nullopt;
+  if (rec && !may_see_owner(rec->owner)) return storage::Status::NotFound("run " + id + " not found");
   return rec;
 }
 

@@ -28,7 +28,7 @@ class OwnerScopedStore final : public storage::Store {
   bool may_see_owner(const std::string& owner) const;
 
   storage::Status insert_run(const storage::RunRecord& run, std::optional<storage::RunRecord>* existing) override;
-  std::optional<storage::RunRecord> get_run(const std::string& id) override;
+  storage::StatusOr<storage::RunRecord> get_run(const std::string& id) override;
   storage::RunPage list_runs(const storage::RunQuery& query) override;
   storage::Status delete_run(const std::string& id) override;
   std::optional<storage::RunRecord> claim_next_run(const std::vector<std::string>& skip_owners) override;

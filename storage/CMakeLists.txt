@@ -15,4 +15,4 @@ add_library(fsdyn_storage STATIC
   write_queue.cc
 )
 target_include_directories(fsdyn_storage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fsdyn_storage PUBLIC SQLite::SQLite3 Threads::Threads)
+target_link_libraries(fsdyn_storage PUBLIC fsdyn_base SQLite::SQLite3 Threads::Threads)

@@ -5,7 +5,7 @@ namespace fsdyn::storage::detail {
 Status to_status(const SqlError& e, const std::string& context) {
   std::string message = context + ": " + e.what();
   if (e.code() == SQLITE_CORRUPT || e.code() == SQLITE_NOTADB) return Status::DataLoss(message);
-  if (e.code() == SQLITE_FULL) return Status::ResourceExhausted(message);
+  if (e.code() == SQLITE_FULL) return Status::ResourceExhausted(message, "storage", Status::Exhaustion::kStorageFull);
   return Status::Internal(message);
 }
 

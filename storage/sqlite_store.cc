@@ -151,14 +151,16 @@ Status SqliteStore::insert_run(const RunRecord& run, std::optional<RunRecord>* e
   return st;
 }
 
-std::optional<RunRecord> SqliteStore::get_run(const std::string& id) {
+StatusOr<RunRecord> SqliteStore::get_run(const std::string& id) {
   try {
     auto db = readers_.lease();
     ReadTransaction txn(*db);
-    return load_run(*db, id);
+    auto run = load_run(*db, id);
+    if (!run) return Status::NotFound("run " + id + " not found");
+    return std::move(*run);
   } catch (const SqlError& e) {
     log_error("get_run " + id, e);
-    return std::nullopt;
+    return to_status(e, "get_run " + id);
   }
 }
 

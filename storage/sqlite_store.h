@@ -25,7 +25,7 @@ class SqliteStore : public Store {
   ~SqliteStore() override;
 
   Status insert_run(const RunRecord& run, std::optional<RunRecord>* existing) override;
-  std::optional<RunRecord> get_run(const std::string& id) override;
+  StatusOr<RunRecord> get_run(const std::string& id) override;
   RunPage list_runs(const RunQuery& query) override;
   Status delete_run(const std::string& id) override;
 

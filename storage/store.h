@@ -23,6 +23,9 @@
 #include <string>
 #include <vector>
 
+#include "base/status.h"
+#include "base/status_or.h"
+
 namespace fsdyn::storage {
 
 // Same numbers as fsdyn.v1.Run.State.
@@ -30,23 +33,11 @@ enum class RunState { kQueued = 1, kRunning = 2, kCancelling = 3, kSucceeded = 4
 bool is_terminal(RunState s);
 const char* to_string(RunState s);  // "QUEUED", ...
 
-// Result of a fallible storage call. code follows the gRPC canonical codes by name.
-struct Status {
-  // kResourceExhausted: the database is full (SQLITE_FULL: the disk, or StoreOptions::max_bytes).
-  enum class Code { kOk, kNotFound, kAlreadyExists, kFailedPrecondition, kInvalidArgument, kDataLoss, kInternal,
-                    kResourceExhausted };
-  Code code = Code::kOk;
-  std::string message;
-  bool ok() const { return code == Code::kOk; }
-  static Status Ok() { return {}; }
-  static Status NotFound(std::string m) { return {Code::kNotFound, std::move(m)}; }
-  static Status AlreadyExists(std::string m) { return {Code::kAlreadyExists, std::move(m)}; }
-  static Status FailedPrecondition(std::string m) { return {Code::kFailedPrecondition, std::move(m)}; }
-  static Status InvalidArgument(std::string m) { return {Code::kInvalidArgument, std::move(m)}; }
-  static Status DataLoss(std::string m) { return {Code::kDataLoss, std::move(m)}; }
-  static Status Internal(std::string m) { return {Code::kInternal, std::move(m)}; }
-  static Status ResourceExhausted(std::string m) { return {Code::kResourceExhausted, std::move(m)}; }
-};
+// Result of a fallible storage call: the one Status of every layer (base/status.h). kResourceExhausted
+// from storage means the database is full (SQLITE_FULL: the disk, or StoreOptions::max_bytes).
+using Status = fsdyn::Status;
+template <typename T>
+using StatusOr = fsdyn::StatusOr<T>;
 
 // Microseconds since the Unix epoch; 0 = unset.
 using Micros = int64_t;
@@ -165,7 +156,9 @@ class Store {
   // now. InvalidArgument if id or kind is empty; AlreadyExists if the id is taken by another request.
   // existing may be null.
   virtual Status insert_run(const RunRecord& run, std::optional<RunRecord>* existing) = 0;
-  virtual std::optional<RunRecord> get_run(const std::string& id) = 0;
+  // The run, NotFound when there is none, or the storage fault (Internal, Unavailable): a fault is never
+  // reported as NotFound.
+  virtual StatusOr<RunRecord> get_run(const std::string& id) = 0;
   virtual RunPage list_runs(const RunQuery& query) = 0;
   // Deletes the run and all its channels and chunks. NotFound if absent; FailedPrecondition if RUNNING.
   virtual Status delete_run(const std::string& id) = 0;

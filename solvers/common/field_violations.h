@@ -12,12 +12,9 @@
 #include <utility>
 #include <vector>
 
-namespace fsdyn {
+#include "base/field_violation.h"
 
-struct FieldViolation {
-  std::string field;        // "tank.fill_fraction"
-  std::string description;  // the rule, e.g. "must be in (0, 1), got 1.5"
-};
+namespace fsdyn {
 
 class FieldViolations {
  public:

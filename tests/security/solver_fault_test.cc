@@ -17,7 +17,7 @@ class ThrowingStore final : public storage::Store {
  public:
   explicit ThrowingStore(storage::Store& s) : s_(s) {}
   storage::Status insert_run(const storage::RunRecord& r, std::optional<storage::RunRecord>* e) override { return s_.insert_run(r, e); }
-  std::optional<storage::RunRecord> get_run(const std::string& id) override { return s_.get_run(id); }
+  storage::StatusOr<storage::RunRecord> get_run(const std::string& id) override { return s_.get_run(id); }
   storage::RunPage list_runs(const storage::RunQuery& q) override { return s_.list_runs(q); }
   storage::Status delete_run(const std::string& id) override { return s_.delete_run(id); }
   std::optional<storage::RunRecord> claim_next_run(const std::vector<std::string>& skip) override { return s_.claim_next_run(skip); }
