@@ -16,7 +16,7 @@ target_link_libraries(results_tests PRIVATE fsdyn_results PkgConfig::RESULTS_TES
   GTest::gtest_main)
 fsdyn_unity_build(results_tests)
 target_compile_definitions(results_tests PRIVATE
-  FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  FSDYN_VALIDATION_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/validation/data"
   FSDYN_H5DUMP="${H5DUMP}"
   FSDYN_PYTHON="${Python3_EXECUTABLE}")
 gtest_discover_tests(results_tests PROPERTIES LABELS unit)
@@ -26,7 +26,7 @@ if(TARGET fsdyn_jobs AND "slosh" IN_LIST FSDYN_SOLVERS)
   add_executable(results_validation_tests surge_front_validation_test.cc)
   target_link_libraries(results_validation_tests PRIVATE fsdyn_results fsdyn_jobs GTest::gtest_main)
   target_compile_definitions(results_validation_tests PRIVATE
-    FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    FSDYN_VALIDATION_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/validation/data"
     FSDYN_RESULTS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(results_validation_tests PROPERTIES LABELS validation)
 endif()

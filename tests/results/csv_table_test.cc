@@ -18,7 +18,7 @@ std::string read(const std::string& path) {
 }
 
 TEST(CsvTable, MartinMoyceSurgeFront) {
-  const std::string text = read(std::string(FSDYN_SHARED_DIR) + "/validation/martin_moyce_1952_surge_front.csv");
+  const std::string text = read(std::string(FSDYN_VALIDATION_DATA_DIR) + "/martin_moyce_1952_surge_front.csv");
   ASSERT_FALSE(text.empty());
   FieldViolations v;
   auto t = parse_csv(text, "--reference", v);

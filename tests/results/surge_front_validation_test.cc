@@ -71,7 +71,7 @@ TEST(SurgeFrontValidation, MartinMoyceShiftAndError) {
   std::vector<double> mt, mz;
   for (std::size_t k = 0; k < front->t.size(); ++k)
     if (std::isfinite(front->v[k])) mt.push_back(front->t[k] * t_scale), mz.push_back(front->v[k] / a);
-  auto table = parse_csv(read(std::string(FSDYN_SHARED_DIR) + "/validation/martin_moyce_1952_surge_front.csv"), "ref", v);
+  auto table = parse_csv(read(std::string(FSDYN_VALIDATION_DATA_DIR) + "/martin_moyce_1952_surge_front.csv"), "ref", v);
   ASSERT_TRUE(table);
   auto ref = select_curve(*table, {"", "", "series_a_in=2.25"}, "ref", v);
   ASSERT_TRUE(ref);

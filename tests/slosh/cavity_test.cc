@@ -22,8 +22,8 @@ TEST(Cavity, Re100MatchesGhia) {
   MemoryContext ctx;
   const auto out = s.run(ctx);
   ASSERT_EQ(out.status, SolverStatus::kCompleted) << out.message;
-  const auto u = testing::read_csv_columns(FSDYN_SHARED_DIR "/validation/ghia_1982_u_vertical_centerline.csv", 1);
-  const auto v = testing::read_csv_columns(FSDYN_SHARED_DIR "/validation/ghia_1982_v_horizontal_centerline_re100.csv", 1);
+  const auto u = testing::read_csv_columns(FSDYN_VALIDATION_DATA_DIR "/ghia_1982_u_vertical_centerline.csv", 1);
+  const auto v = testing::read_csv_columns(FSDYN_VALIDATION_DATA_DIR "/ghia_1982_v_horizontal_centerline_re100.csv", 1);
   ASSERT_GE(u.size(), 15u);
   ASSERT_GE(v.size(), 15u);
   double eu = 0, ev = 0;

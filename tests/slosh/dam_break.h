@@ -59,7 +59,7 @@ inline double front_at_time(const std::vector<std::pair<double, double>>& h, dou
 inline std::vector<double> martin_moyce_leads(const std::vector<std::pair<double, double>>& h) {
   std::vector<double> leads;
   // The CSV's first column is the series (a in inches); columns 1, 2 are T, Z.
-  std::ifstream in(FSDYN_SHARED_DIR "/validation/martin_moyce_1952_surge_front.csv");
+  std::ifstream in(FSDYN_VALIDATION_DATA_DIR "/martin_moyce_1952_surge_front.csv");
   std::string line;
   bool header = true;
   while (std::getline(in, line)) {

@@ -23,13 +23,13 @@ void cavity_check(double re, int column, double tol, double end_time) {
   MemoryContext ctx;
   ASSERT_EQ(s.run(ctx).status, SolverStatus::kCompleted);
   double eu = 0;
-  for (auto [y, ref] : testing::read_csv_columns(FSDYN_SHARED_DIR "/validation/ghia_1982_u_vertical_centerline.csv", column))
+  for (auto [y, ref] : testing::read_csv_columns(FSDYN_VALIDATION_DATA_DIR "/ghia_1982_u_vertical_centerline.csv", column))
     eu = std::max(eu, std::abs(testing::cavity_u_centreline(s, y) - ref));
   EXPECT_LT(eu, tol) << "Re " << re;
   std::printf("cavity Re %g: max |u - u_Ghia| = %.4f at t = %g\n", re, eu, s.time());
   if (re == 100) {
     double ev = 0;
-    for (auto [x, ref] : testing::read_csv_columns(FSDYN_SHARED_DIR "/validation/ghia_1982_v_horizontal_centerline_re100.csv", 1))
+    for (auto [x, ref] : testing::read_csv_columns(FSDYN_VALIDATION_DATA_DIR "/ghia_1982_v_horizontal_centerline_re100.csv", 1))
       ev = std::max(ev, std::abs(testing::cavity_v_centreline(s, x) - ref));
     EXPECT_LT(ev, tol);
     std::printf("cavity Re 100: max |v - v_Ghia| = %.4f\n", ev);
