@@ -131,3 +131,10 @@ if(FSDYN_BUILD_SERVICE)
     add_subdirectory(fuzz)
   endif()
 endif()
+# The validation tier (reference cases, tests/validation/) and the repository checks (tests/repository/):
+# last, so that they can use every library above.
+foreach(area IN ITEMS validation repository)
+  if(FSDYN_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${area}/CMakeLists.txt)
+    add_subdirectory(tests/${area})
+  endif()
+endforeach()

@@ -1,6 +1,7 @@
 # Tests of the flexible rig solver (specs/seed-flexible-rig.md section 6).
 file(GLOB FLEX_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 list(FILTER FLEX_UNIT_TESTS EXCLUDE REGEX "job_test\\.cc$")
+# The beam-element and rotating-beam reference tables are in tests/validation/.
 add_executable(flex_tests ${FLEX_UNIT_TESTS})
 target_link_libraries(flex_tests PRIVATE fsdyn_flex GTest::gtest_main)
 gtest_discover_tests(flex_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -21,15 +21,8 @@ target_compile_definitions(results_tests PRIVATE
   FSDYN_PYTHON="${Python3_EXECUTABLE}")
 gtest_discover_tests(results_tests PROPERTIES LABELS unit)
 
-# compare on a real slosh run (the Martin and Moyce dam break through the slosh job): label validation.
-if(TARGET fsdyn_jobs AND "slosh" IN_LIST FSDYN_SOLVERS)
-  add_executable(results_validation_tests surge_front_validation_test.cc)
-  target_link_libraries(results_validation_tests PRIVATE fsdyn_results fsdyn_jobs GTest::gtest_main)
-  target_compile_definitions(results_validation_tests PRIVATE
-    FSDYN_VALIDATION_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/validation/data"
-    FSDYN_RESULTS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  gtest_discover_tests(results_validation_tests PROPERTIES LABELS validation)
-endif()
+# compare on a real slosh run (the Martin and Moyce dam break through the slosh job) is a reference case:
+# tests/validation/martin_moyce_surge_front_compare_test.cc.
 
 # The HTTP plot and export routes on an in-process gateway (server/http_results_routes.cc).
 if(TARGET fsdyn_server_core)

@@ -4,9 +4,7 @@ add_executable(rig_model_test model_test.cc)
 target_link_libraries(rig_model_test PRIVATE fsdyn_rig GTest::gtest_main)
 gtest_discover_tests(rig_model_test PROPERTIES LABELS unit)
 
-add_executable(rig_stability_test stability_test.cc)
-target_link_libraries(rig_stability_test PRIVATE fsdyn_rig GTest::gtest_main)
-gtest_discover_tests(rig_stability_test PROPERTIES LABELS validation)
+# The linear-stability checks against the seed's numbers: tests/validation/rig_stability_test.cc.
 
 add_executable(rig_physics_test physics_test.cc)
 target_link_libraries(rig_physics_test PRIVATE fsdyn_rig GTest::gtest_main)

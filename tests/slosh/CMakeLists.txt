@@ -8,11 +8,8 @@ function(fsdyn_slosh_test name label)
 endfunction()
 
 fsdyn_slosh_test(slosh_unit_test unit plic_test.cc pressure_solver_test.cc motion_test.cc params_test.cc run_test.cc)
-fsdyn_slosh_test(slosh_validation_test validation cavity_test.cc hydrostatic_test.cc sloshing_test.cc dam_break_test.cc
-                 surface_tension_test.cc)
-target_compile_definitions(slosh_validation_test PRIVATE FSDYN_VALIDATION_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/validation/data")
-fsdyn_slosh_test(slosh_long_test long long_test.cc)
-target_compile_definitions(slosh_long_test PRIVATE FSDYN_VALIDATION_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/validation/data")
+# The reference cases (cavity, dam break, tank periods, hydrostatics, the long runs) are in tests/validation/.
+fsdyn_slosh_test(slosh_validation_test validation surface_tension_test.cc)
 
 # The job-adapter test needs fsdyn_jobs, which the top level adds after the solver directories: define it
 # at the end of the top-level configure (deferred), and only if(TARGET fsdyn_jobs).

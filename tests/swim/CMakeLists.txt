@@ -7,9 +7,7 @@ add_executable(swim_validation_tests integrator_test.cc)
 target_link_libraries(swim_validation_tests PRIVATE fsdyn_swim GTest::gtest_main)
 gtest_discover_tests(swim_validation_tests PROPERTIES LABELS validation)
 
-add_executable(swim_long_tests table1_test.cc convergence_test.cc)
-target_link_libraries(swim_long_tests PRIVATE fsdyn_swim GTest::gtest_main)
-gtest_discover_tests(swim_long_tests PROPERTIES LABELS long DISCOVERY_TIMEOUT 60)
+# Table 1 and the spatial convergence (label long): tests/validation/swim_table1_long.cc, swim_convergence_long.cc.
 
 # The adapter test needs fsdyn_jobs, which the top level defines after the solver folders: decide at the end
 # of the top-level configure.

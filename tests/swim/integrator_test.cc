@@ -1,5 +1,5 @@
 // Integration-level checks of the variational integrator, spec section 11 T10-T18 (fast versions; the
-// full-length runs are in table1_test.cc, label long).
+// full-length runs are in tests/validation/swim_table1_long.cc, label long).
 // References: discrete Noether theorem (momentum maps exactly conserved by the forced DEL equations with
 // internal torques, spec 7.1/7.6); the linearised Munk instability of a rigid body coasting along its long
 // axis (spec 9.3, theta(t) = -((m + m_v)/(m + m_u)) (v0y/U) (cosh(lambda t) - 1)); mirror symmetry of the

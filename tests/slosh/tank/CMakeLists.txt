@@ -3,6 +3,8 @@
 #   fsdyn_slosh_tank_unit        geometry, motions, analytic references, sensors (label unit)
 #   fsdyn_slosh_tank_validation  fast flow-solver checks of spec 7.2 / 7.4 (label validation)
 #   fsdyn_slosh_tank_long        seed reproduction runs at validation resolution (label long)
+# The sphere reference cases (analytic references, seed cases, rest, long runs) are in tests/validation/;
+# the globs below pick up whatever *_validation.cc / *_long.cc files are left here.
 file(GLOB FSDYN_SLOSH_TANK_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 # The cut-cell VOF conservation test is a fast physics check (label validation), not a unit test.
 list(FILTER FSDYN_SLOSH_TANK_UNIT_TESTS EXCLUDE REGEX "/vof_cut_cell_conservation_test\\.cc$")

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "solvers/slosh/slosh_solver.h"
-#include "tests/slosh/linear_tank.h"
+#include "tests/validation/linear_tank.h"
 #include "tests/slosh/test_cases.h"
 
 namespace fsdyn::slosh {

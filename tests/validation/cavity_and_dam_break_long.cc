@@ -7,9 +7,9 @@
 #include <algorithm>
 
 #include "solvers/common/memory_context.h"
-#include "tests/slosh/dam_break.h"
-#include "tests/slosh/ghia.h"
-#include "tests/slosh/linear_tank.h"
+#include "tests/validation/dam_break.h"
+#include "tests/validation/ghia.h"
+#include "tests/validation/linear_tank.h"
 
 namespace fsdyn::slosh {
 namespace {

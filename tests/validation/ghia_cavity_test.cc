@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "solvers/common/memory_context.h"
-#include "tests/slosh/ghia.h"
+#include "tests/validation/ghia.h"
 #include "tests/slosh/test_cases.h"
 
 namespace fsdyn::slosh {

@@ -36,7 +36,7 @@ std::string read(const std::string& path) {
 
 TEST(SurgeFrontValidation, MartinMoyceShiftAndError) {
   fsdyn::v1::RunSpec spec;
-  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(read(FSDYN_RESULTS_TEST_DIR "/martin_moyce_probe_row.json"), &spec).ok());
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(read(FSDYN_VALIDATION_DIR "/martin_moyce_probe_row.json"), &spec).ok());
   const jobs::JobKind* kind = jobs::find_job_kind(spec.kind_case());
   ASSERT_NE(kind, nullptr);
   FieldViolations bad;

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "tests/slosh/dam_break.h"
+#include "tests/validation/dam_break.h"
 
 namespace fsdyn::slosh {
 namespace {

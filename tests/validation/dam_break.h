@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "solvers/slosh/slosh_solver.h"
-#include "tests/slosh/ghia.h"
+#include "tests/validation/ghia.h"
 #include "tests/slosh/test_cases.h"
 
 namespace fsdyn::slosh::testing {
