@@ -1,6 +1,9 @@
 // Element checks U1-U6 of specs/seed-flexible-rig.md 6.1. References: Euler-Bernoulli closed forms
 // (tip load P L^3/3EI, uniform load w L^4/8EI), the exact cantilever roots beta_n L (3.51602, 22.0345, 61.6972,
 // 120.902) and the spec's [D] FE values (re-derived here, not only compared).
+// Tolerances: closed forms exact at the nodes to 1e-10 (Hermite elements are exact for end loads); the FE
+// frequency tables to 1e-4 (their printed digits); the convergence order of the first frequency >= 3.8
+// (theory 4); the rod's converged frequencies (U6) to 1e-3. Label unit (as in tests/flex before the move).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -40,7 +40,7 @@ TEST(Long, CavityRe100On128) { cavity_check(100, 1, 0.01, 40); }
 TEST(Long, CavityRe1000On128) { cavity_check(1000, 3, 0.02, 80); }
 
 // A9 at the spec's tolerance (spec 7.2: max error <= 5 % of the max amplitude, 0 < t <= 6 s) on 128 x 96:
-// antisymmetric part of the wall elevations against the modal solution (see sloshing_test.cc).
+// antisymmetric part of the wall elevations against the modal solution (see rectangular_tank_sloshing_test.cc).
 TEST(Long, ForcedTankOn128MeetsSpecTolerance) {
   auto p = testing::water_tank(1, 0.75, 0.5, 128, 96);
   const double w = 0.5 * testing::tank_omega(1, 1, 0.5), A = 0.01;

@@ -1,6 +1,9 @@
 // Exact discrete equilibria of the balanced-force split (spec 7.2 A1, A2; 6.2): hydrostatic rest in 2D and
 // 3D boxes and in a box with a region closed off by zero apertures (the cut-cell seam of issue 6), and the
 // steady surface slope -a/g under a constant lateral acceleration.
+// Tolerances: rest is a discrete fixed point, so spurious speeds < 1e-6 sqrt(g L) and displacements < 1e-6 L
+// (docs/reference/sloshing-cfd.md 7.2 A1), volume 1e-8 (A2); the cut-cell seams agree with the plain box to
+// round-off (1e-9); the lateral-acceleration slope to 2 % of a/g (residual sloshing). Label validation.
 #include <gtest/gtest.h>
 
 #include <cmath>

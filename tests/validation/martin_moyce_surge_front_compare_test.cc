@@ -1,5 +1,5 @@
 // `compare` on a real slosh run (issue 9, "What must be true"): the dam break of Martin and Moyce (1952),
-// column a x 2a (a = 0.146 m, n^2 = 2) in a long tank (tests/results/martin_moyce_probe_row.json: 96 x 29
+// column a x 2a (a = 0.146 m, n^2 = 2) in a long tank (martin_moyce_probe_row.json beside this file: 96 x 29
 // cells, a probe at every cell centre), run through the slosh job into a MemoryContext, its surge front
 // derived from the probe row (results/run_data.h surge_front), scaled to T = t sqrt(2 g / a), Z = x / a and
 // compared with ../shared/validation/martin_moyce_1952_surge_front.csv, series a = 2.25 in (15 points, 9

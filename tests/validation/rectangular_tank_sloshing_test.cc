@@ -1,4 +1,7 @@
 // Rectangular-tank sloshing against linear potential theory (spec 6.3; 7.2 A8 and A9), water/air.
+// Tolerances: the modal reference against its own [D] table to its printed digits (1e-5); A8 the period within
+// 1 % (the spec's bound, met on 64 cells per L); A9 15 % of the amplitude instead of the spec's 5 % (met on
+// 128 x 96 in the long test; docs/slosh.md "Decisions" says why 64 x 48 cannot). Label validation.
 #include <gtest/gtest.h>
 
 #include <cmath>

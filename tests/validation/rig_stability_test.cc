@@ -2,6 +2,9 @@
 // References: exact zero-g eigenvalues and thresholds of spec 5.5-5.6 (derived there analytically), the
 // symmetric-mode quartic and the rigid-body quartic of 5.6 (evaluated independently in this file), and the
 // seed's Appendix B numbers for the balance rules.
+// Tolerances: eigenvalues to 1e-6 (exact zero-g modes) and 1e-4 / 1e-5 (quartic roots, limited by the
+// Richardson-extrapolated Jacobian, docs/rig.md "Verdict"); the balance-rule thresholds to the seed's printed
+// digits; bisected stability boundaries to 1e-3 relative. Label validation.
 #include <cmath>
 #include <complex>
 #include <functional>

@@ -3,6 +3,9 @@
 // R2 an independent FE solve (K - Omega^2 M) d = Omega^2 r int rhoA S_z^T and the small-Omega limit
 // rhoA Omega^2 r L^4 / 8EI; R3 the spec's [D] table (agrees with Hodges & Rutkowski 1981 / Wright et al. 1982
 // flap values); R4 the spec's [D] spin-up (Simo & Vu-Quoc type) peaks.
+// Tolerances: R1 and R2 are exact for the FE model (1e-8); the small-Omega limit 1 %; the R3 table 0.2 %
+// with >= 8 elements; the R4 peaks 3 % and their times 0.2 s (docs/reference/flexible-rig.md 6.2). Label unit
+// (as in tests/flex before the move).
 #include <gtest/gtest.h>
 
 #include <algorithm>

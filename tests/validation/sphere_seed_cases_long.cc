@@ -1,7 +1,7 @@
 // The seed reproductions of spec 7.4 and the steady states of 7.2 at the spec's resolution, 16 cells per
 // radius (label long, `make validate`), and a grid-convergence study on one case (H5 at 8, 16 and 32 cells
-// per radius). The fast 8-cell versions are in seed_reproduction_validation.cc; R-H1 (A3), R-H5 (A4) and
-// R-I3 at 16 cells per radius are in tank_flow_long.cc. References as there: the analytic paraboloid of
+// per radius). The fast 8-cell versions are in sphere_seed_cases_test.cc; R-H1 (A3), R-H5 (A4) and
+// R-I3 at 16 cells per radius are in sphere_tank_flow_long.cc. References as there: the analytic paraboloid of
 // spec 6.1 (on the sensor path 2 cells inside the wall for h_inside; the spec's wall values for h_wall),
 // the zero-gravity cylinder radius of spec 6.2, and the spec's transient targets made numeric.
 #include <gtest/gtest.h>

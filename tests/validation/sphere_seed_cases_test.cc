@@ -1,8 +1,8 @@
 // Fast versions of the seed reproductions and analytic steady states of spec 7.2 / 7.4 (label validation):
 // every seed sphere case at 8 cells per radius (the spec's targets are stated for 16 and 32; the full
-// versions are in seed_reproduction_long.cc), glycerin, g = 9.81. References:
+// versions are in sphere_seed_cases_long.cc), glycerin, g = 9.81. References:
 //   - steady states: the analytic paraboloid of spec 6.1 (SteadyParaboloid, checked against the spec's table
-//     in analytic_references_test.cc), read on the same path 2 cells inside the wall as the solver
+//     in sphere_analytic_references_test.cc), read on the same path 2 cells inside the wall as the solver
 //     (`steady_h_inside.*` summaries; spec 9 item 14), and the spec's wall values for h_wall;
 //   - A7: the zero-gravity cylinder radius r_c / R = sqrt(1 - f^(2/3)) = 0.6083 (spec 6.2);
 //   - transients: the qualitative targets of spec 7.4 made numeric (overshoot, rise and settling times).

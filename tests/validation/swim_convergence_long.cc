@@ -1,6 +1,7 @@
 // Spatial convergence (spec 11 T19): case i) mean centre-of-mass speed over 20 s for N in {9, 18, 27} with
 // 4 panels per element. Reference: the sequence itself (successive differences must decrease); the
 // Richardson estimate of the limit is printed. Label: long.
+// Tolerance: none on a value (the converged speed is unknown); the sequence must converge monotonically.
 #include <gtest/gtest.h>
 
 #include <cmath>

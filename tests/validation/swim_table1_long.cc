@@ -3,6 +3,8 @@
 // References: the paper's reported outcomes (spec 8.3) and the prototype's figures (spec 9.2-9.3); where the
 // spec records a mismatch with the paper (ii vs iii, the speed level, the turning of iv and v, the passive
 // onset times) the value is printed next to the paper's and not asserted (docs/swim.md discusses each).
+// Tolerances: the ratios and signs of docs/reference/swimming-beam.md 11 (T20: speed(i) > 1.5 speed(ii);
+// T21: v > 10 iii; T22: head / tail bending 30 % / 50 %; T23: identical to i to 1e-12 up to t = 50).
 #include <gtest/gtest.h>
 
 #include <cmath>
