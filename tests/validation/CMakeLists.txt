@@ -14,12 +14,18 @@ function(fsdyn_validation_test name label library)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The order-of-accuracy helper itself (observed_order.h).
+fsdyn_validation_test(validation_observed_order_test unit GTest::gtest observed_order_test.cc)
+
 if(TARGET fsdyn_slosh)
   # Box sloshing: Ghia cavity, Martin & Moyce dam break, rectangular-tank periods, hydrostatic rest.
   fsdyn_validation_test(validation_slosh_test validation fsdyn_slosh ghia_cavity_test.cc
     martin_moyce_dam_break_test.cc rectangular_tank_sloshing_test.cc hydrostatic_rest_test.cc)
   fsdyn_unity_build(validation_slosh_test)
   fsdyn_validation_test(validation_slosh_long long fsdyn_slosh cavity_and_dam_break_long.cc)
+  # Observed orders of accuracy of the sloshing solver's parts (VOF advection, projection, viscosity).
+  fsdyn_validation_test(validation_slosh_order_test validation fsdyn_slosh vof_advection_order_test.cc
+    pressure_projection_order_test.cc viscosity_order_test.cc)
   # Spheres: the analytic references themselves (unit), the seed cases and rest states (validation, long).
   fsdyn_validation_test(validation_sphere_references_test unit fsdyn_slosh sphere_analytic_references_test.cc)
   fsdyn_validation_test(validation_sphere_test validation fsdyn_slosh sphere_seed_cases_test.cc
