@@ -1,7 +1,7 @@
 // A CallError is what a failed RPC means to a user: the canonical code, the server's message, every field
 // violation of a refused spec (google.rpc.BadRequest), and the ErrorInfo reason and metadata, decoded from the
 // google.rpc.Status the server puts in the `grpc-status-details-bin` trailer (AIP-193;
-// ../shared/specs/service-conventions.md section 0, item 7).
+// docs/reference/service-conventions.md section 0, item 7).
 //
 // Invariants: ok() iff code == grpc::StatusCode::OK.
 // Thread safety: a value type; no shared state.

@@ -1,6 +1,6 @@
 // fsdyn watch ID [--channels a,b] [-o table|json]: a live progress bar with ETA and the latest values of the
 // chosen channels, from StreamRunResults. A stream that closes is not a finished run
-// (service-conventions.md 1.9): only a last message carrying the terminal state ends the watch; otherwise
+// (docs/reference/service-conventions.md 1.9): only a last message carrying the terminal state ends the watch; otherwise
 // the stream is resumed with after_seq = the last sequence number received.
 #include <fmt/format.h>
 #include <unistd.h>

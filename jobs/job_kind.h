@@ -1,6 +1,6 @@
 // A JobKind is what the service knows about one kind of run (rig, sweep, flex, slosh, swim): how to validate
 // its spec, how big it is, and how to run it into a SolverContext. It is the seam between the API (proto) and
-// a solver library (DESIGN.md, "Layers": server -> jobs -> solvers). Each kind lives in jobs/<kind>_job.cc
+// a solver library (docs/design.md, "Layers": server -> jobs -> solvers). Each kind lives in jobs/<kind>_job.cc
 // and is listed in jobs/registry.cc.
 //
 // Thread safety: the functions are called concurrently from several worker threads and must not share

@@ -1,6 +1,6 @@
 // The rig and sweep job kinds (jobs/kinds.h: rig_job_kind(), sweep_job_kind()) and the rig's fast path: a
 // linear stability report answered at once, without a queued run (Analysis.AnalyzeRigStability, POST
-// /v1/rig:stability, `fsdyn rig stability FILE`). specs/seed-rigid-pendulum.md 5.3-5.6, docs/rig.md.
+// /v1/rig:stability, `fsdyn rig stability FILE`). docs/reference/rigid-pendulum.md 5.3-5.6, docs/rig.md.
 #pragma once
 
 #include "fsdyn/v1/rig.pb.h"

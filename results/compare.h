@@ -7,7 +7,7 @@
 // standard deviation sqrt(RMS^2 - bias^2) at s = 0, then the best-fit shift s* and the same figures at s*.
 //
 // The best-fit shift minimises the RMS over shifts (the default: a time shift only, how dam-break fronts are
-// compared with Martin and Moyce, ../shared/validation/README.md). With fit_offset it minimises the RMS of
+// compared with Martin and Moyce, tests/validation/data/README.md). With fit_offset it minimises the RMS of
 // the error with its mean removed (the deviation): a joint fit of shift and offset, min over (s, c) of
 // mean (e_i(s) - c)^2, whose c is the bias. The plain RMS is biased when the curves also differ by an offset
 // c: its derivative at the true shift s0 is -2 c mean m'(t_i - s0) / (2 RMS), zero only when the mean slope

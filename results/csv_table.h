@@ -1,5 +1,5 @@
 // Reference data from CSV files: measured or published curves such as
-// ../shared/validation/martin_moyce_1952_surge_front.csv. Lines starting with '#' are comments, the first
+// tests/validation/data/martin_moyce_1952_surge_front.csv. Lines starting with '#' are comments, the first
 // other line names the columns, every further non-empty line holds one number per column.
 //
 // Invariants: every row of a parsed table has columns.size() finite numbers.

@@ -47,7 +47,7 @@ grpc::Status GrpcRunsService::DeleteRun(grpc::ServerContext* c, const fsdyn::v1:
   return answer(c, token_, o, [&] { return service_.delete_run(*r); });
 }
 grpc::Status GrpcRunsService::WaitRun(grpc::ServerContext* c, const fsdyn::v1::WaitRunRequest* r, fsdyn::v1::Run* o) {
-  // WaitRun's timeout is clamped to the call deadline (service-conventions.md 2.2).
+  // WaitRun's timeout is clamped to the call deadline (docs/reference/service-conventions.md 2.2).
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(c->deadline() - std::chrono::system_clock::now());
   const auto clamped = c->deadline() == std::chrono::system_clock::time_point::max() ? std::chrono::steady_clock::time_point::max() : deadline;

@@ -1,6 +1,6 @@
 // RunService is the Runs and Analysis API without a transport: every method takes and returns the API's
 // messages (runs.proto) or an ApiError. The gRPC service (grpc_service.h) and the HTTP/JSON gateway
-// (http_gateway.h) are thin adapters over it, so both transports behave identically (STYLE.md section 4).
+// (http_gateway.h) are thin adapters over it, so both transports behave identically (docs/design.md "How the code should read").
 //
 // Thread-safe: methods are called concurrently from transport threads.
 #pragma once

@@ -1,5 +1,5 @@
 # fsdyn_storage: the SQLite store (store.h). Links SQLite and Threads only: no gRPC, no protobuf
-# (DESIGN.md "Layers": storage never includes gRPC).
+# (docs/design.md "Layers": storage never includes gRPC).
 find_package(SQLite3 REQUIRED)
 add_library(fsdyn_storage STATIC
   codec.cc

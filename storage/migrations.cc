@@ -8,7 +8,7 @@ namespace fsdyn::storage::detail {
 namespace {
 
 // Version 1: runs, labels, channels and chunks. Chunk rows are rowid rows (they carry two blobs of up to
-// 64 KiB, so WITHOUT ROWID would not pay, service-conventions.md 3.1); the small keyed tables are WITHOUT
+// 64 KiB, so WITHOUT ROWID would not pay, docs/reference/service-conventions.md 3.1); the small keyed tables are WITHOUT
 // ROWID. chunks_time serves read_series (range scan on t_begin within one channel), chunks_seq serves
 // read_chunks / streaming (seq > after_seq) and makes a seq unique per run.
 constexpr const char* kV1 = R"sql(

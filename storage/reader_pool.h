@@ -1,5 +1,5 @@
 // A ReaderPool hands out read connections to the store's database, one per concurrent reader thread,
-// reusing idle ones (DESIGN.md "Storage": readers use their own connections with busy_timeout).
+// reusing idle ones (docs/design.md "Storage": readers use their own connections with busy_timeout).
 //
 // Invariants: a leased connection is used by one thread until the lease ends; each connection has
 // query_only set, so a reader can never write. The pool grows to the peak number of concurrent readers, but

@@ -3,7 +3,7 @@
 //
 // Errors: every failing SQLite call throws SqlError (code + message naming the statement). The exceptions
 // never leave storage/: the store catches them at each operation boundary and turns them into a Status
-// (to_status), so library users see no exceptions (STYLE.md habit 3).
+// (to_status), so library users see no exceptions (docs/design.md "How the code should read").
 // Invariants: a Stmt is reset and its bindings cleared before it is handed out again by Db::cached.
 // Thread safety: none. A Db and its Stmts belong to one thread at a time (the writer thread, or the reader
 // that leased it from the ReaderPool); connections are opened with SQLITE_OPEN_NOMUTEX.
@@ -112,7 +112,7 @@ class Db {
 
 // RAII transaction for a reader: BEGIN (deferred, i.e. a WAL snapshot from the first read) ... COMMIT, so that
 // the statements of one read see one state of the database. Read transactions are kept short on purpose: a
-// long one stops WAL checkpoints (service-conventions.md 3.3, checkpoint starvation).
+// long one stops WAL checkpoints (docs/reference/service-conventions.md 3.3, checkpoint starvation).
 class ReadTransaction {
  public:
   explicit ReadTransaction(Db& db);

@@ -91,7 +91,7 @@ std::unique_ptr<Store> SqliteStore::open(const std::string& path, const StoreOpt
     db = std::make_unique<Db>(path, true);
     sqlite3_busy_timeout(db->raw(), static_cast<int>(options.busy_timeout.count()));
     // The page size only takes effect on an empty file and cannot change once in WAL mode
-    // (service-conventions.md 3.2): 16 KiB pages suit 64 KiB chunk blobs.
+    // (docs/reference/service-conventions.md 3.2): 16 KiB pages suit 64 KiB chunk blobs.
     if (db->query_text("PRAGMA page_count") == "0") db->exec("PRAGMA page_size = 16384");
     std::string mode = db->query_text("PRAGMA journal_mode = WAL");
     if (mode != "wal") {

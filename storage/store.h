@@ -1,5 +1,5 @@
 // Store is fsdyn's persistent state: runs (spec, state, queue position, progress, outcome), their channels and
-// their time histories, in one SQLite database (docs/design.md "Storage"; service-conventions.md section 3).
+// their time histories, in one SQLite database (docs/design.md "Storage"; docs/reference/service-conventions.md section 3).
 //
 // Writes go through one writer thread in short batched transactions (WAL, synchronous=NORMAL, prepared
 // statements); reads use their own connections with busy_timeout, so readers never block the writer for long.

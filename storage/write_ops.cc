@@ -203,7 +203,7 @@ Status op_request_cancel(WriterState& w, const std::string& id, RunRecord* after
     }
     case RunState::kCancelling:
     case RunState::kCancelled:
-      break;  // idempotent (service-conventions.md 2.3)
+      break;  // idempotent (docs/reference/service-conventions.md 2.3)
     case RunState::kSucceeded:
     case RunState::kFailed:
       return wrong_state(id, *state, "a finished run cannot be cancelled");

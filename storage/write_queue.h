@@ -1,5 +1,5 @@
 // A WriteQueue is the store's one writer: a thread that owns the write connection and applies queued write
-// operations in short batched transactions (DESIGN.md "Storage"; service-conventions.md 3.3).
+// operations in short batched transactions (docs/design.md "Storage"; docs/reference/service-conventions.md 3.3).
 //
 // Each batch is: BEGIN IMMEDIATE; for every operation taken from the queue (in submission order, at most
 // max_batch_ops or max_batch_bytes of payload) SAVEPOINT, apply, RELEASE (or ROLLBACK TO on failure, so one

@@ -1,4 +1,4 @@
-// Timing of the seed rig (issue 4 "Speed"; specs/seed-flexible-rig.md 6.6 P5): S1-type spin-up, gravity,
+// Timing of the seed rig (issue 4 "Speed"; docs/reference/flexible-rig.md 6.6 P5): S1-type spin-up, gravity,
 // staggered direct scheme, dt = 5 ms, 3 s simulated, recorded every step into a MemoryContext.
 // Anchors: 19 DOF < 0.1 s, 43 DOF < 0.3 s wall time on one core (the seed: 15.6 CPU s on a DECstation 3100).
 // Prints the best of 5 runs and its ratio to the anchor (< 1 meets it).

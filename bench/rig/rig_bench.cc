@@ -1,4 +1,4 @@
-// Benchmarks of the rig solver against the issue-3 targets (specs/seed-rigid-pendulum.md 6.7): a 20-s S run
+// Benchmarks of the rig solver against the issue-3 targets (docs/reference/rigid-pendulum.md 6.7): a 20-s S run
 // at rtol 1e-10 under 50 ms, linearisation + classification under 10 ms, a 100 x 100 sweep under 10 s. Each
 // benchmark reports its figure and `ratio_to_target` (< 1 meets the target): process CPU time per
 // iteration for the single-threaded ones (the machine is shared, so wall time overstates), wall time for the

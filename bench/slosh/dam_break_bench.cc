@@ -4,7 +4,7 @@
 //
 // Anchor: OpenFOAM interFoam v1912 (Debian `openfoam`) on the same obstacle-free case and grid, to the same
 // end time, run in this benchmark by bench/slosh/interfoam_dam_break.sh when `interFoam` is on the PATH
-// (protocol of ../shared/specs/openfoam-baseline.md 3.4: maxCo 1, no field output, per-step front probes);
+// (protocol of docs/reference/openfoam-baseline.md 3.4: maxCo 1, no field output, per-step front probes);
 // reported: wall and CPU time of both, the ratio, and both fronts at the Martin & Moyce T points with their
 // largest difference (target: fsdyn >= 3x faster with |dZ| <= 0.05). Without OpenFOAM, or with
 // --interfoam=recorded, the interFoam run recorded in bench/slosh/results/interfoam_dam_break_<N>.txt (the
@@ -55,7 +55,7 @@ SloshParams dam(int n, int threads, double sigma, double cfl) {
   return p;
 }
 
-// Front as the baseline measures it (openfoam-baseline.md 3.4): right face of the last bottom-row cell with
+// Front as the baseline measures it (docs/reference/openfoam-baseline.md 3.4): right face of the last bottom-row cell with
 // volume fraction >= 0.5, in units of a.
 double front(const SloshSolver& s, double a) {
   int last = -1;

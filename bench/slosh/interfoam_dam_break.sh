@@ -1,6 +1,6 @@
 #!/bin/bash
 # Runs OpenFOAM interFoam v1912 (Debian `openfoam`) on the obstacle-free dam break of
-# ../shared/specs/openfoam-baseline.md 3.4: column a x 2a (a = 0.146 m) in a 4a x 4a box on N x N cells,
+# docs/reference/openfoam-baseline.md 3.4: column a x 2a (a = 0.146 m) in a 4a x 4a box on N x N cells,
 # to END_TIME seconds, maxCo 1, output only at the end, front from per-step probes on the bottom row.
 # Usage: interfoam_dam_break.sh N END_TIME WORKDIR [TOP [SIGMA [MAXCO]]]
 #   TOP: open (default: the tutorial's atmosphere patch, totalPressure) or wall (closed lid, no-slip, like

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the flex example case files (RunSpec JSON) of the seed's cases S1-S4 and the section 2.3 spin-ups
-(specs/seed-flexible-rig.md 4.2, 5.4). The rig is the same input as solvers/flex/seed_rig.cc. Run from this
+(docs/reference/flexible-rig.md 4.2, 5.4). The rig is the same input as solvers/flex/seed_rig.cc. Run from this
 directory: python3 generate.py"""
 import json, math
 

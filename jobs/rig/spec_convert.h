@@ -9,7 +9,7 @@
 
 namespace fsdyn::jobs::rig_spec {
 
-// US customary -> SI factors (specs/seed-rigid-pendulum.md section 0).
+// US customary -> SI factors (docs/reference/rigid-pendulum.md section 0).
 inline constexpr double kSlug = 14.593903;     // kg
 inline constexpr double kFoot = 0.3048;        // m
 inline constexpr double kSlugFt2 = kSlug * kFoot * kFoot;  // kg m^2 (= N m s^2)

@@ -1,6 +1,6 @@
 // FieldViolations collects every problem found in one input spec, each named by a dotted field path with
 // indexes ("tank.fill_fraction", "members[3].section.area"), so that a client gets all of them in one answer
-// (DESIGN.md, "One run, start to end", step 2; service-conventions.md 2.4, BadRequest.FieldViolation).
+// (docs/design.md, "One run, start to end", step 2; docs/reference/service-conventions.md 2.4, BadRequest.FieldViolation).
 // Paths use the proto field names (snake_case) of the spec message being validated. A solver validates its
 // own parameter struct with paths relative to its spec message; the jobs layer prefixes the oneof name
 // ("rig.", "slosh.") with `scoped`.

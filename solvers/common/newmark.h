@@ -1,6 +1,6 @@
 // Newmark's family of one-step schemes for second-order systems M x'' + f(x, x', t) = 0 (Newmark 1959;
 // Hughes, "The Finite Element Method", 1987, section 9.1), written for any vector type with +, - and scalar *
-// (double, Eigen vectors, Eigen blocks). Spec: specs/seed-flexible-rig.md section 3.3 (seed App. F eqs. 18-21,
+// (double, Eigen vectors, Eigen blocks). Spec: docs/reference/flexible-rig.md section 3.3 (seed App. F eqs. 18-21,
 // 37-38, 41-42).
 //
 //   predictor  x~  = x_n + dt v_n + dt^2/2 (1 - 2 beta) a_n,   v~ = v_n + dt (1 - gamma) a_n

@@ -1,6 +1,6 @@
 // Elementary rotations, skew matrices and small vector helpers shared by the rigid and flexible multibody
 // solvers. Conventions: right-handed frames; R maps components in the rotated (child) frame to the parent
-// frame, x_parent = R x_child (the [A_ij] convention of specs/seed-rigid-pendulum.md section 1.3).
+// frame, x_parent = R x_child (the [A_ij] convention of docs/reference/rigid-pendulum.md section 1.3).
 // Header-only and allocation-free; every function is pure and thread-safe.
 #pragma once
 

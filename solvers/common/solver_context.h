@@ -1,6 +1,6 @@
 // SolverContext is the one seam between a solver and whatever runs it (the service's worker, a test, a
 // benchmark). A solver declares its output channels, emits samples row by row, checks the stop flag every
-// step and reports progress; it never knows about protobuf, gRPC or SQLite (DESIGN.md, "Layers").
+// step and reports progress; it never knows about protobuf, gRPC or SQLite (docs/design.md, "Layers").
 //
 // Threading: a solver calls its context from the thread that runs it (and, for solvers that use threads
 // inside a step, only from that thread). Implementations must make stop_requested() cheap and safe to call

@@ -1,4 +1,4 @@
-# fsdyn_couple: the flexible rig coupled with the sloshing solver (specs/seed-flexible-rig.md 5.1-5.4, P4).
+# fsdyn_couple: the flexible rig coupled with the sloshing solver (docs/reference/flexible-rig.md 5.1-5.4, P4).
 # Links both solver libraries so that neither depends on the other.
 if(NOT TARGET fsdyn_flex OR NOT TARGET fsdyn_slosh)
   message(STATUS "fsdyn_couple skipped: needs the flex and slosh solvers in FSDYN_SOLVERS")

@@ -1,10 +1,10 @@
 // A SloshLiquid is the liquid of one spherical tank of the flexible rig computed by the sloshing solver: the
-// coupled FSI mode of specs/seed-flexible-rig.md 5.1-5.4 (acceptance P4), behind flex::LiquidModel.
+// coupled FSI mode of docs/reference/flexible-rig.md 5.1-5.4 (acceptance P4), behind flex::LiquidModel.
 //
 // Container frame: axes parallel to the spinning frame o (the tank's small rotation is neglected), origin at
 // the tank centre, z up at rest. The frame turns with o's Omega and its origin has the tank centre's inertial
 // acceleration a_T (TankKinematics::absolute_acceleration), so the solver's body acceleration
-// (specs/seed-sloshing-cfd.md 1.2) is, with r = x measured from the tank centre (axis_point = 0),
+// (docs/reference/sloshing-cfd.md 1.2) is, with r = x measured from the tank centre (axis_point = 0),
 //   $b = g_o - a_T - \dot\Omega \times x - \Omega \times (\Omega \times x) - 2 \Omega \times v.$
 // Exchange (spec 5.2): advance(k, dt) steps the flow to the end of the structure's step with the motion
 // interpolated linearly from the previous step's kinematics to k, sub-stepping at the flow's stable dt;

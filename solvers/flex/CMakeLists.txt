@@ -1,4 +1,4 @@
-# fsdyn_flex: the flexible spinning rig (specs/seed-flexible-rig.md): FE beams in a floating frame,
+# fsdyn_flex: the flexible spinning rig (docs/reference/flexible-rig.md): FE beams in a floating frame,
 # the seed's sequential implicit-explicit Newmark integrator, modal analysis, liquid coupling interface.
 file(GLOB FSDYN_FLEX_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(fsdyn_flex STATIC ${FSDYN_FLEX_SOURCES})

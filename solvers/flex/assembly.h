@@ -1,5 +1,5 @@
 // An AssembledModel is a FlexModel turned into the material description the equations of motion are built
-// from (specs/seed-flexible-rig.md 2.6-2.7): every beam element as 4 Gauss material points and every rigid
+// from (docs/reference/flexible-rig.md 2.6-2.7): every beam element as 4 Gauss material points and every rigid
 // body as a point mass plus a rotary inertia, each with a position linear in the reduced elastic coordinates,
 //   r = r0 + S eta,  phi = Psi eta   (o-frame, first-order attachment kinematics, spec 2.5),
 // the constant structural stiffness K, and the constant sums the dynamics needs every step (so that one

@@ -1,6 +1,6 @@
 // A BeamElement is the seed's two-node, two-plane cubic (Hermite) Euler-Bernoulli beam element: per node two
 // transverse deflections and their slopes, d_g = (v1, v1', w1, w1', v2, v2', w2, w2'), v along local y, w along
-// local z, longitudinally rigid, no torsion, no shear, no rotary inertia (specs/seed-flexible-rig.md 1.5, 2.1).
+// local z, longitudinally rigid, no torsion, no shear, no rotary inertia (docs/reference/flexible-rig.md 1.5, 2.1).
 //
 //   v(s) = H1 v1 + H2 v1' + H3 v2 + H4 v2',  H1 = 1 - 3x^2 + 2x^3, H2 = l(x - 2x^2 + x^3),
 //   H3 = 3x^2 - 2x^3, H4 = l(x^3 - x^2),  x = s / l            (same for w)

@@ -1,5 +1,5 @@
 // The equations of motion of an AssembledModel in the coordinates q = (lambda1, lambda2, lambda3, eta):
-//   M(q) q'' + h(q, q', t) = Q,   Q = (0, 0, tau_m, 0...)      (specs/seed-flexible-rig.md 2.4, 2.7, 2.8)
+//   M(q) q'' + h(q, q', t) = Q,   Q = (0, 0, tau_m, 0...)      (docs/reference/flexible-rig.md 2.4, 2.7, 2.8)
 // derived from the Lagrangian T - V with T = 1/2 sum m |w x r + S eta'|^2 + 1/2 sum (w + Psi eta')^T I
 // (w + Psi eta') + 1/2 I_ls lambda3'^2, w = N(lambda) lambda', V = 1/2 eta^T K eta + g b^T sum m r
 // (gravity -g e3, b = T^T e3). Rigid rows are N^T (H_O' + w x H_O - M_O), elastic rows sum S^T m a + ...

@@ -1,4 +1,4 @@
-// The flexible spinning rig solver's public API (specs/seed-flexible-rig.md; issue 4): a FlexParams case
+// The flexible spinning rig solver's public API (docs/reference/flexible-rig.md; issue 4): a FlexParams case
 // (model, tanks and liquid, spin profile, loads, integrator, outputs) is validated into FieldViolations and
 // run into a SolverContext, either as a time integration or as a modal analysis about a steady spin.
 // Channels of a time run: t-rows of lambda1..3 [rad] and rates, motor_torque [N m], energies [J],

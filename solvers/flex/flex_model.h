@@ -1,6 +1,6 @@
 // A FlexModel is the input description of a flexible spinning rig: elastic beam members and rigid bodies
 // joined by joints into a tree hanging from the hub frame o, which turns on a Hooke joint at the origin
-// (specs/seed-flexible-rig.md sections 1-2). Nothing about the seed's rig is hard-wired: seed_rig.h builds it
+// (docs/reference/flexible-rig.md sections 1-2). Nothing about the seed's rig is hard-wired: seed_rig.h builds it
 // as one example. All positions and directions are o-frame components in the undeformed reference
 // configuration, origin at the joint centre O, k_o the shaft axis.
 //

@@ -1,5 +1,5 @@
 // A FlexIntegrator advances M(q) q'' + h(q, q', t) = Q with Newmark's relations (solvers/common/newmark.h)
-// in one of three schemes (specs/seed-flexible-rig.md section 3):
+// in one of three schemes (docs/reference/flexible-rig.md section 3):
 //   kStaggeredDirect     the seed's sequential implicit-explicit scheme (App. F, spec 3.7): driven coordinates
 //                        mapped out (3.1), elastic set implicit on the effective mass
 //                        M_es = M_ee - M_er M_rr^-1 M_re with one solve of (M_es + g dt C_ee + b dt^2 K_ee)

@@ -1,4 +1,4 @@
-// A LiquidModel is what the structure sees of the liquid in one tank (specs/seed-flexible-rig.md 5.1-5.3):
+// A LiquidModel is what the structure sees of the liquid in one tank (docs/reference/flexible-rig.md 5.1-5.3):
 // tank kinematics go out after every step; the liquid answers, at the start of the next step (one-step lag,
 // spec 5.2), with its mass properties (mass, mass centre, inertia: the seed's mass-property coupling) and/or a
 // wall force and moment (the recommended production coupling, spec 5.3). A sloshing adapter implements the

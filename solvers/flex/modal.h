@@ -1,4 +1,4 @@
-// Modal analysis about a steady spin (issue 4 item 3; specs/seed-flexible-rig.md 6.2, 6.5 G2): the static
+// Modal analysis about a steady spin (issue 4 item 3; docs/reference/flexible-rig.md 6.2, 6.5 G2): the static
 // equilibrium eta* under the centrifugal and gravity loads at constant lambda3' = Omega (lambda1, lambda2 at
 // their driven or zero values) solves h_e(eta*) = 0 (linear in eta); the equations are then linearised there
 // by central differences of M q'' + h, giving M x'' + C x' + K x = 0 on the free coordinates (C gyroscopic),

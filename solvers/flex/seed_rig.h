@@ -1,4 +1,4 @@
-// The seed's spinning test rig (specs/seed-flexible-rig.md 1.2-1.3, Part II data) written as a FlexModel:
+// The seed's spinning test rig (docs/reference/flexible-rig.md 1.2-1.3, Part II data) written as a FlexModel:
 // upper shaft and cross bar (rigid), two elastic (or rigid) arms, rigid T-heads, four threaded rods and two
 // tanks on two-beam mounts. Side 2 is side 1 rotated 180 degrees about k_o. This is only one input; the
 // solver knows nothing of it.

@@ -1,5 +1,5 @@
 // A SpinProfile is the driven lower-shaft angle lambda3(t) with its rate and acceleration
-// (specs/seed-flexible-rig.md 4.1, 6.2 R4). lambda3(0) = 0.
+// (docs/reference/flexible-rig.md 4.1, 6.2 R4). lambda3(0) = 0.
 //   kConstant      lambda3' = rate for all t
 //   kCosineRamp    lambda3' = rate/2 (1 - cos(pi t/ramp_time)) for t <= ramp_time, then rate   (spec 4.1, 7 #15)
 //   kSimoVuQuoc    lambda3' = rate/T (t - T/(2 pi) sin(2 pi t/T)) for t <= T = ramp_time, then rate (spec R4)

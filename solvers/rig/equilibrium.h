@@ -1,4 +1,4 @@
-// The rig's relative equilibrium under steady spin (specs/seed-rigid-pendulum.md section 1.6): lambda1 =
+// The rig's relative equilibrium under steady spin (docs/reference/rigid-pendulum.md section 1.6): lambda1 =
 // lambda2 = 0, phi1 = phi2 = 0, theta1 = -delta, theta2 = +delta, with the droop angle delta (from the
 // downward vertical) solving
 //     g tan(delta) = Omega^2 (r + l sin(delta)),   delta in [0, pi/2]   (delta = pi/2 when g = 0).

@@ -1,10 +1,10 @@
-// Equivalent-pendulum parameters of the liquid in a spherical tank (specs/seed-rigid-pendulum.md 2.7): the
+// Equivalent-pendulum parameters of the liquid in a spherical tank (docs/reference/rigid-pendulum.md 2.7): the
 // first antisymmetric slosh mode of the tank at rest under gravity replaced by a pendulum of length
 // l = g / omega_1^2 hinged at the tank centre (SATELL's simplification) carrying the slosh mass
 // m_p = mu(f) m_liquid; the rest, m_ns = m_liquid - m_p, is a non-slosh point mass at the tank centre.
 //
 // The mode (omega_1^2 a / g and mu for any fill fraction) is computed by solvers/rig/sphere_slosh.h
-// (Rayleigh-Ritz); the half-full values 1.5602 and 0.580 of ../shared/validation/README.md (Budiansky 1960,
+// (Rayleigh-Ritz); the half-full values 1.5602 and 0.580 of tests/validation/data/README.md (Budiansky 1960,
 // McIver 1989) are its check. Fill fractions outside [0.02, 0.95] are refused (accuracy, and the analogy
 // loses meaning for a nearly empty or full tank).
 #pragma once

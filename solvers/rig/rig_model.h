@@ -1,4 +1,4 @@
-// RigModel evaluates the equations of motion of the seed's rig (specs/seed-rigid-pendulum.md section 2):
+// RigModel evaluates the equations of motion of the seed's rig (docs/reference/rigid-pendulum.md section 2):
 // mass matrix M(q), bias b(q, qdot) = Mdot qdot - dT/dq + dV/dq (spec 2.5, Eq. 26-27), energies and the
 // composite mass properties, for the full coordinate vector q = (psi, lambda1, lambda2, theta1, phi1, theta2,
 // phi2). The equations of motion are M qddot + b = F with F = -c qdot.

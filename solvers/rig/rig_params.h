@@ -1,6 +1,6 @@
 // RigParams is the plain input of the rigid spinning-rig solver: the seed's SATELL model of a driven lower
 // shaft, a Hooke joint, an upper assembly and two two-degree-of-freedom pendulums standing in for the liquid
-// (specs/seed-rigid-pendulum.md sections 1-3). All quantities are in one consistent unit system: SI inside
+// (docs/reference/rigid-pendulum.md sections 1-3). All quantities are in one consistent unit system: SI inside
 // the service (kg, m, s, kg m^2, N m s/rad); the model itself is unit-agnostic, so the seed's US customary
 // values (slug, ft, slug ft^2, ft lbf s/rad) run unchanged when passed raw (test K8).
 //

@@ -1,4 +1,4 @@
-// run_rig integrates the rig's nonlinear equations of motion (specs/seed-rigid-pendulum.md sections 2 and
+// run_rig integrates the rig's nonlinear equations of motion (docs/reference/rigid-pendulum.md sections 2 and
 // 2.9-2.10) from the initial state of a RigParams with the adaptive Dormand-Prince 5(4) integrator of
 // solvers/common/dormand_prince.h, and records every coordinate and rate, the half-cone angle beta, the modal
 // amplitudes, the motor torque, T, V, the Jacobi integral h, p_psi and the composite inertia and mass centre

@@ -10,7 +10,7 @@
 // singularity). Slosh mass of the mode (lateral excitation): m_1 = rho_liquid lambda (int_S x phi dS)^2 /
 // int_S phi^2 dS, which reproduces the upright cylinder's classic 2 tanh(xi h / R) / (xi (xi^2 - 1) h / R).
 //
-// Checked against ../shared/validation/README.md (half-full sphere: 1.5602 and 0.580, Budiansky 1960,
+// Checked against tests/validation/data/README.md (half-full sphere: 1.5602 and 0.580, Budiansky 1960,
 // McIver 1989) and the shallow limit omega^2 a / g -> 1, mass fraction -> 1 (liquid at the bottom of a bowl
 // of radius a moves like a pendulum of length a). Pure function; thread-safe.
 #pragma once

@@ -1,5 +1,5 @@
 // Linear stability of the rig's relative equilibrium under a driven constant spin Omega = spin.rate
-// (specs/seed-rigid-pendulum.md sections 5.3-5.6): the linearisation M x'' + (G + C) x' + K x = 0 in the six
+// (docs/reference/rigid-pendulum.md sections 5.3-5.6): the linearisation M x'' + (G + C) x' + K x = 0 in the six
 // free coordinates (lambda1, lambda2, theta1, phi1, theta2, phi2), its eigenvalues, the index of the
 // effective-potential Hessian K = grad^2 (V - 1/2 M_psipsi Omega^2) with the Kelvin-Tait-Chetaev
 // classification, the seed's balance rules (Appendix B Eq. 11 and 15) and the exact zero-g pinned-rig

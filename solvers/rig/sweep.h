@@ -1,4 +1,4 @@
-// Parameter sweeps of the rig's linear stability (specs/seed-rigid-pendulum.md 5.4, issue 3 item 5): a map
+// Parameter sweeps of the rig's linear stability (docs/reference/rigid-pendulum.md 5.4, issue 3 item 5): a map
 // over one or two parameters of a base RigParams, each point analysed by analyze_stability() (and
 // optionally integrated with run_rig()), in parallel on std::thread workers. Results are recorded as one row
 // per point in row-major order (t = point index; the second parameter varies fastest).

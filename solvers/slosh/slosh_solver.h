@@ -1,5 +1,5 @@
 // SloshSolver: incompressible two-phase (liquid/gas) flow in a moving container, computed in the
-// container frame on a staggered Cartesian grid (issue 5; specs/seed-sloshing-cfd.md 1.2 and 8.2).
+// container frame on a staggered Cartesian grid (issue 5; docs/reference/sloshing-cfd.md 1.2 and 8.2).
 //
 // One step (t -> t + dt), in this order:
 //   1. dt from the advective (CFL), body-force, rotation, capillary and output-time limits;
@@ -73,7 +73,7 @@ class SloshSolver {
   // Runs to params.end_time into ctx: channels, samples, fields, summary, progress and stop.
   SolverOutcome run(SolverContext& ctx);
 
-  // Externally supplied container kinematics (the flex coupling, specs/seed-flexible-rig.md 5.1-5.2):
+  // Externally supplied container kinematics (the flex coupling, docs/reference/flexible-rig.md 5.1-5.2):
   // advances from time() to t_end with the motion interpolated linearly in time from the state given by
   // the previous call (on the first call: `end` throughout) to `end`, sub-stepping at the solver's stable
   // dt. From the first call on, params.motion is no longer used (also not by diagnostics() or pressure()).

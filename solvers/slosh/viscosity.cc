@@ -1,4 +1,4 @@
-// Implicit viscosity (specs/seed-sloshing-cfd.md 8.2 item 4): for each velocity component d, backward Euler
+// Implicit viscosity (docs/reference/sloshing-cfd.md 8.2 item 4): for each velocity component d, backward Euler
 //   rho_f V (u - u*) / dt = sum_e [ mu A_e / h_e (u_{P+e} - u_P) ]_{faces},
 // i.e. div(mu grad u). The transpose part div(mu (grad u)^T) vanishes in each constant-viscosity phase and
 // lives only at the interface; taken explicitly it is unstable there for viscous liquids (gas-side faces

@@ -1,4 +1,4 @@
-# fsdyn_swim: the swimming Kirchhoff beam in potential flow (../shared/specs/seed-swimming-beam.md).
+# fsdyn_swim: the swimming Kirchhoff beam in potential flow (docs/reference/swimming-beam.md).
 add_library(fsdyn_swim STATIC
   chain.cc
   outline.cc

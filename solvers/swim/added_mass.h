@@ -1,4 +1,4 @@
-// The element added-mass matrix MM of ../shared/specs/seed-swimming-beam.md section 5.2 ("paper mode"):
+// The element added-mass matrix MM of docs/reference/swimming-beam.md section 5.2 ("paper mode"):
 // for element velocities xi = (v_1, omega_1, ..., v_N, omega_N), v_k = d1_k . dr_k/dt, T_f = 1/2 xi^T MM xi,
 //   MM_ab = -rho_f sum_i Psi_a(c_i) b^b_i L_i,
 // with unit problems Phi1^k (b_i = n_i . d1_k on the panels of element k) and Chi^k

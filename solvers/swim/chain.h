@@ -1,6 +1,6 @@
 // A Chain is the planar discrete Kirchhoff beam on its constraint manifold: N rigid elements of length dl
 // joined end to end, parametrised by Q = (X, Y, theta_1..theta_N) with (X, Y) the centre of element 1
-// (the head element). Spec: ../shared/specs/seed-swimming-beam.md section 4.6.
+// (the head element). Spec: docs/reference/swimming-beam.md section 4.6.
 //   r_1 = (X, Y),  r_k = r_{k-1} + (dl/2) (d3(theta_{k-1}) + d3(theta_k)),
 //   d3 = (cos theta, sin theta),  d1 = e_z x d3 = (-sin theta, cos theta).
 // The Kirchhoff joint constraints of 4.2 hold identically for every Q.

@@ -1,6 +1,6 @@
 // A PanelBody is a set of closed polygonal contours (counterclockwise, so that the right-hand normal of
 // each panel points into the fluid) whose panels are each owned by one beam element. build_outline() makes
-// the default body of ../shared/specs/seed-swimming-beam.md section 6: one contour symmetric about the
+// the default body of docs/reference/swimming-beam.md section 6: one contour symmetric about the
 // deformed centreline with half-width h(s), m panels per face per element (2m per element), mitred joints
 // (bisector normal, mitre length h / cos(psi/2)) and sharp tips where h = 0 (section 6.2).
 // The shape derivative of the outline is given per joint j as a ShapeDirection: the node velocities when

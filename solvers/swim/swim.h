@@ -1,4 +1,4 @@
-// The swimming Kirchhoff beam solver (issue 7; ../shared/specs/seed-swimming-beam.md): a neutrally buoyant
+// The swimming Kirchhoff beam solver (issue 7; docs/reference/swimming-beam.md): a neutrally buoyant
 // planar elastic beam of N rigid elements in an ideal fluid, the fluid entering through the shape-dependent
 // added-mass matrix of a Hess-Smith panel method, integrated by the reduced variational integrator of
 // spec 7.3-7.8 (Newton on the forced discrete Euler-Lagrange equations) and driven by internal joint torques.

@@ -1,4 +1,4 @@
-// SwimParams is the complete input of one swimming-beam run (../shared/specs/seed-swimming-beam.md,
+// SwimParams is the complete input of one swimming-beam run (docs/reference/swimming-beam.md,
 // sections 4-8), in SI units, with the paper's common values (8.1) and case i) as defaults.
 // validate() names every violation by the field path of fsdyn.v1.SwimSpec (proto/fsdyn/v1/swim.proto).
 // Invariants: none (a plain aggregate; validate before use). Thread safety: plain value.

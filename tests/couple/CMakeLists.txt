@@ -1,4 +1,4 @@
-# Tests of the flex-slosh coupling (specs/seed-flexible-rig.md 5, acceptance P4). Labels: unit (fast
+# Tests of the flex-slosh coupling (docs/reference/flexible-rig.md 5, acceptance P4). Labels: unit (fast
 # checks), validation (fast physics checks, each < ~30 s on one core in Release), long (full runs).
 if(NOT TARGET fsdyn_couple)
   return()

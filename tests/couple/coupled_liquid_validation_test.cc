@@ -1,4 +1,4 @@
-// Physics checks of the coupled liquid (specs/seed-flexible-rig.md 5.1-5.5, acceptance P4), each the
+// Physics checks of the coupled liquid (docs/reference/flexible-rig.md 5.1-5.5, acceptance P4), each the
 // SloshLiquid driven by prescribed tank kinematics at the structure's dt (1 ms), 8 cells per radius:
 //   (a) at rest: mass, centre and inertia of the half-filled sphere (the frozen liquid of spec 5.5 (a));
 //   (b) steady spin at 60 rpm on the 0.254 m arm: mass centre of the quasi-static paraboloid (spec 5.5 table);

@@ -1,4 +1,4 @@
-// The seed's section 2.3 spin-up to 60 rpm coupled with the sloshing solver (specs/seed-flexible-rig.md 5.4,
+// The seed's section 2.3 spin-up to 60 rpm coupled with the sloshing solver (docs/reference/flexible-rig.md 5.4,
 // acceptance P4): collar, rigid arm, 5 mm rods of 2 elements, dry tank 0.792 kg, half-full glycerine sphere
 // R = 0.0762 m, cosine ramp to 2 pi rad/s in 1 s, dt = 1 ms, 3 s; mass-property coupling (the seed's).
 // Measured: the tank-centre radial displacement (the "flare") averaged over the last second, against the

@@ -1,4 +1,4 @@
-// Unit checks of the flex-slosh coupling (specs/seed-flexible-rig.md 5.1-5.2): the container-frame
+// Unit checks of the flex-slosh coupling (docs/reference/flexible-rig.md 5.1-5.2): the container-frame
 // kinematics, the external-motion stepping of the flow solver, the validation of the SLOSH liquid.
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@ namespace {
 
 flex::Vec3 to_flex(const slosh::Vec3& v) { return {v[0], v[1], v[2]}; }
 
-// seed-sloshing-cfd.md 1.2: the fluid's body acceleration in the tank frame is g minus the inertial
+// docs/reference/sloshing-cfd.md 1.2: the fluid's body acceleration in the tank frame is g minus the inertial
 // acceleration of a point fixed in that frame (minus Coriolis for a moving one). Build that inertial
 // acceleration directly in o from the tank's o-relative motion: P = r_T + x, V = v_T + v, A = a_T,rel,
 //   a_in = A + w' x P + w x (w x P) + 2 w x V,

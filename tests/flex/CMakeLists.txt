@@ -1,4 +1,4 @@
-# Tests of the flexible rig solver (specs/seed-flexible-rig.md section 6).
+# Tests of the flexible rig solver (docs/reference/flexible-rig.md section 6).
 file(GLOB FLEX_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 list(FILTER FLEX_UNIT_TESTS EXCLUDE REGEX "job_test\\.cc$")
 # The beam-element and rotating-beam reference tables are in tests/validation/.

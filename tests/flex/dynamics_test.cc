@@ -1,4 +1,4 @@
-// Rig model checks G1 (DOF count) and C3 (Lagrangian oracle) of specs/seed-flexible-rig.md 6.4-6.5.
+// Rig model checks G1 (DOF count) and C3 (Lagrangian oracle) of docs/reference/flexible-rig.md 6.4-6.5.
 // C3 reference: M and h re-derived by central finite differences of an independently coded kinetic and
 // potential energy (T, V written from spec 2.2-2.5 with explicit rotation matrices, not from dynamics.cc):
 // M = d2T/dqd2, h = (d2T/dqd dq) qd - dT/dq + dV/dq. Tolerance 1e-5 relative (FD); the O(n^2) fast path

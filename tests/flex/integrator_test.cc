@@ -1,4 +1,4 @@
-// Integrator checks of specs/seed-flexible-rig.md 6.3-6.4 (I1, I2, I5, C1, C2, C5, C6).
+// Integrator checks of docs/reference/flexible-rig.md 6.3-6.4 (I1, I2, I5, C1, C2, C5, C6).
 // References: the spec's [D] table of Newmark amplification properties (re-derived independently in
 // solvers/common/newmark.h from the 2x2 amplification matrix), exact invariants of the continuous system
 // (energy, spin angular momentum, Jacobi integral), a hand-written plain Newmark loop (I5), and an

@@ -1,4 +1,4 @@
-// Rig checks G2, G3 and C6 of specs/seed-flexible-rig.md 6.4-6.5. References: the spec's section 5.6 [D]
+// Rig checks G2, G3 and C6 of docs/reference/flexible-rig.md 6.4-6.5. References: the spec's section 5.6 [D]
 // plausibility numbers from an independent FE of the same idealization (rigid arm, 5 mm rods, rigid 1.96 kg
 // box tank, tilt shared): flare 3.36 Hz, twist 5.7 Hz (bending only), sway 8.98 Hz, static 60 rpm tank-centre
 // displacement 23.1 mm; the experiment (seed 2.3): 19 mm at 60 rpm, tolerance 30 %. C6: exact mirror symmetry.

@@ -1,4 +1,4 @@
-// Seed reproduction P1-P3 and the integrator / balance checks I3, I4, C2, C4, C5 of specs/seed-flexible-rig.md
+// Seed reproduction P1-P3 and the integrator / balance checks I3, I4, C2, C4, C5 of docs/reference/flexible-rig.md
 // 6.3-6.6, plus the pendulum liquid's steady cone angle. References: symmetry (P1), the seed's qualitative
 // statements (P2, P3; no figure values are legible, spec 4.3), exact invariants of the continuous equations
 // (Jacobi integral, work-energy balance), the driven/free equivalence of spec 3.1, and the closed-form cone

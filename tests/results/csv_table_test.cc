@@ -1,4 +1,4 @@
-// Reference CSV reading against ../shared/validation/martin_moyce_1952_surge_front.csv (Martin and Moyce
+// Reference CSV reading against tests/validation/data/martin_moyce_1952_surge_front.csv (Martin and Moyce
 // 1952, Fig. 3, digitised: 10 points for a = 1.125 in, 9 for 2.25 in, columns series_a_in, T, Z).
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Kinematics and model assembly, specs/seed-rigid-pendulum.md section 6.1 (K1-K7) and the droop solver P2.
+// Kinematics and model assembly, docs/reference/rigid-pendulum.md section 6.1 (K1-K7) and the droop solver P2.
 #include <cmath>
 #include <random>
 

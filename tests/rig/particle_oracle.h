@@ -1,5 +1,5 @@
 // ParticleOracle: a second, independent formulation of the rig's equations of motion for the cross-check of
-// specs/seed-rigid-pendulum.md section 6.6 (the CAMS role). It shares no code with solvers/rig/rig_model.cc:
+// docs/reference/rigid-pendulum.md section 6.6 (the CAMS role). It shares no code with solvers/rig/rig_model.cc:
 //  - every body is a set of particles in the inertial frame F1: the upper assembly is replaced by seven point
 //    masses with its mass, CG and inertia dyadic (masses mu_k/2 at CG +- d e_k with mu_k d^2 = J_kk, where
 //    J = tr(I)/2 1 - I is the second-moment tensor, and the remaining mass at the CG; exact for rigid motion),

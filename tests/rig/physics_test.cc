@@ -1,4 +1,4 @@
-// Nonlinear physics checks of the rig solver against specs/seed-rigid-pendulum.md: invariants P1, P3-P9
+// Nonlinear physics checks of the rig solver against docs/reference/rigid-pendulum.md: invariants P1, P3-P9
 // (section 6.2), scenario regression of the seed's S runs (6.5, reference values [D] from the spec's
 // independent SymPy/SciPy oracle, Annex 1) and the gravity/collar/chart checks G1-G4.
 #include <cmath>

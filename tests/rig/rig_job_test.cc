@@ -1,7 +1,7 @@
 // The rig and sweep job kinds (jobs/rig_job.cc) end to end: every examples/rig case file parsed from its
 // protobuf JSON, validated, estimated and run into a MemoryContext; bad specs answered with every violation
 // named by its field path; the stability fast path. Physics references as in the solver tests
-// (specs/seed-rigid-pendulum.md 5.5, 6.4, 6.5).
+// (docs/reference/rigid-pendulum.md 5.5, 6.4, 6.5).
 #include <chrono>
 #include <cmath>
 #include <set>

@@ -1,4 +1,4 @@
-// The seed's parameter sets (specs/seed-rigid-pendulum.md section 3) as RigParams in the seed's US customary
+// The seed's parameter sets (docs/reference/rigid-pendulum.md section 3) as RigParams in the seed's US customary
 // units, with the spec's common test settings (section 6): g = 32.174 ft/s^2, A_zz = 0.01 slug ft^2,
 // rtol 1e-10, atol 1e-12, scenario IC (lambda1 = lambda2 = 0.05 rad, pendulums at the relative equilibrium
 // of the run's own g), seed-run damping (c_theta = c_phi = 0.002 ft lbf s/rad), p derived by balancing the

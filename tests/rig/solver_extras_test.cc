@@ -1,5 +1,5 @@
 // Solver pieces beyond the spec's numbered checks: the spherical-tank pendulum analogy (references:
-// ../shared/validation/README.md half-full sphere, spec 2.7 numbers), spin profiles (closed-form integrals
+// tests/validation/data/README.md half-full sphere, spec 2.7 numbers), spin profiles (closed-form integrals
 // against finite differences), stop requests, sweeps at solver level and validation of RigParams.
 #include <cmath>
 #include <numbers>

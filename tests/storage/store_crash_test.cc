@@ -1,4 +1,4 @@
-// Crash safety (service-conventions.md 3.4: WAL transactions are durable across application crashes whatever
+// Crash safety (docs/reference/service-conventions.md 3.4: WAL transactions are durable across application crashes whatever
 // the synchronous setting): a child process writes results continuously and is SIGKILLed at an arbitrary
 // moment; the database must then pass PRAGMA integrity_check, and every committed chunk must be readable,
 // numbered 1..last_seq without gaps, hold exactly the values the child computed, and agree with the channel

@@ -1,4 +1,4 @@
-# Tests of the swim solver (spec ../shared/specs/seed-swimming-beam.md section 11).
+# Tests of the swim solver (spec docs/reference/swimming-beam.md section 11).
 add_executable(swim_unit_tests panel_test.cc lagrangian_test.cc)
 target_link_libraries(swim_unit_tests PRIVATE fsdyn_swim GTest::gtest_main)
 gtest_discover_tests(swim_unit_tests PROPERTIES LABELS unit)

@@ -1,4 +1,4 @@
-// Element checks U1-U6 of specs/seed-flexible-rig.md 6.1. References: Euler-Bernoulli closed forms
+// Element checks U1-U6 of docs/reference/flexible-rig.md 6.1. References: Euler-Bernoulli closed forms
 // (tip load P L^3/3EI, uniform load w L^4/8EI), the exact cantilever roots beta_n L (3.51602, 22.0345, 61.6972,
 // 120.902) and the spec's [D] FE values (re-derived here, not only compared).
 // Tolerances: closed forms exact at the nodes to 1e-10 (Hermite elements are exact for end loads); the FE

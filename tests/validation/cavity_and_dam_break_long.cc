@@ -1,5 +1,5 @@
 // Full-resolution validations (label `long`, `make validate`): lid-driven cavity on 128^2 at Re 100 and
-// 1000 against Ghia et al. (1982) with the tolerances of ../shared/validation/README.md (0.01 and 0.02), and
+// 1000 against Ghia et al. (1982) with the tolerances of tests/validation/data/README.md (0.01 and 0.02), and
 // the dam break on 40, 80 and 160 cells per 4a showing grid convergence of the front (spec 7.3 B3 criterion:
 // difference between the two finest grids < 3 % at T = 2) and Martin & Moyce agreement on the finest.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Dam break of spec 7.3 B4 (column a x 2a in a 4a x 4a box) and its comparison with the Martin & Moyce
-// (1952) surge front of ../shared/validation/martin_moyce_1952_surge_front.csv.
+// (1952) surge front of tests/validation/data/martin_moyce_1952_surge_front.csv.
 #pragma once
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Reads the Ghia, Ghia & Shin (1982) centreline tables of ../shared/validation/ and samples a computed
+// Reads the Ghia, Ghia & Shin (1982) centreline tables of tests/validation/data/ and samples a computed
 // centreline profile at their points (linear interpolation between cell centres).
 #pragma once
 

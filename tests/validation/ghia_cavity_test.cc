@@ -1,5 +1,5 @@
 // Lid-driven cavity, Re 100 (spec 7.3 B1), single phase, against Ghia, Ghia & Shin (1982)
-// (../shared/validation/ghia_1982_*.csv). Fast version on 32^2 run to a steady state; the validation README
+// (tests/validation/data/ghia_1982_*.csv). Fast version on 32^2 run to a steady state; the validation README
 // holds a second-order solver on 128^2 to 0.01, which the `long` test checks. On 32^2 the discretisation
 // error of a second-order scheme is ~16x larger in h^2 terms; the bound here is 0.03.
 #include <gtest/gtest.h>

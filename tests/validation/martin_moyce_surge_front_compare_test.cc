@@ -2,10 +2,10 @@
 // column a x 2a (a = 0.146 m, n^2 = 2) in a long tank (martin_moyce_probe_row.json beside this file: 96 x 29
 // cells, a probe at every cell centre), run through the slosh job into a MemoryContext, its surge front
 // derived from the probe row (results/run_data.h surge_front), scaled to T = t sqrt(2 g / a), Z = x / a and
-// compared with ../shared/validation/martin_moyce_1952_surge_front.csv, series a = 2.25 in (15 points, 9
+// compared with tests/validation/data/martin_moyce_1952_surge_front.csv, series a = 2.25 in (15 points, 9
 // inside the run's T <= 5.6), after one fitted time shift.
 //
-// Reference (../shared/validation/README.md): simulations lead the experiment by a near-constant 0.2-0.3 in
+// Reference (tests/validation/data/README.md): simulations lead the experiment by a near-constant 0.2-0.3 in
 // T (gate release); compare after one fitted time shift (docs/slosh.md B4: fsdyn leads by 0.136-0.261 on
 // 48^2; interFoam by ~0.21 on 160^2). So the shift must lie in [0.2, 0.35] (0.05 of grid allowance on the
 // README's range) and, after it, the front must match to an RMS of at most 0.15 in Z (2 % of the 8 covered).

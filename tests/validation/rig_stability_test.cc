@@ -1,4 +1,4 @@
-// Linear stability checks, specs/seed-rigid-pendulum.md sections 6.3 (L1-L4, L6) and 6.4 (R1-R4, R6, R7).
+// Linear stability checks, docs/reference/rigid-pendulum.md sections 6.3 (L1-L4, L6) and 6.4 (R1-R4, R6, R7).
 // References: exact zero-g eigenvalues and thresholds of spec 5.5-5.6 (derived there analytically), the
 // symmetric-mode quartic and the rigid-body quartic of 5.6 (evaluated independently in this file), and the
 // seed's Appendix B numbers for the balance rules.

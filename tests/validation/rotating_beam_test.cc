@@ -1,4 +1,4 @@
-// Rotating-beam checks R1-R4 of specs/seed-flexible-rig.md 6.2. References: R1 the exact FE relation
+// Rotating-beam checks R1-R4 of docs/reference/flexible-rig.md 6.2. References: R1 the exact FE relation
 // w^2 = w0^2 - Omega^2 (chordwise) and w = w0 (flap) for a beam spinning about an axis through its root;
 // R2 an independent FE solve (K - Omega^2 M) d = Omega^2 r int rhoA S_z^T and the small-Omega limit
 // rhoA Omega^2 r L^4 / 8EI; R3 the spec's [D] table (agrees with Hodges & Rutkowski 1981 / Wright et al. 1982

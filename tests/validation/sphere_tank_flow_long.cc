@@ -1,5 +1,5 @@
 // Seed reproduction and analytic free-surface tests in the seed's spheres (label long, `make validate`),
-// specs/seed-sloshing-cfd.md 7.2 and 7.4. References: the steady paraboloid of spec 6.1 (SteadyParaboloid,
+// docs/reference/sloshing-cfd.md 7.2 and 7.4. References: the steady paraboloid of spec 6.1 (SteadyParaboloid,
 // itself checked against the spec's table in sphere_analytic_references_test.cc), the half-sphere sloshing
 // eigenvalue 1.5602 (McIver 1989; sphere_sloshing_modes.h), the zero-g cylinder radius of spec 6.2.
 // Heights are compared 2 cells inside the wall with the analytic surface on the same path (spec 9 item 14).

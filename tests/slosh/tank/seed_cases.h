@@ -1,4 +1,4 @@
-// The seed's sphere cases (specs/seed-sloshing-cfd.md 5.1-5.4, 7.2, 7.4; arms and radii of spec 9 items
+// The seed's sphere cases (docs/reference/sloshing-cfd.md 5.1-5.4, 7.2, 7.4; arms and radii of spec 9 items
 // 1-6) as TankRunSpecs for the validation and long tests, and the measurements the reproduction targets are
 // stated in. Glycerin (rho 1260, nu 1.18e-3, spec 9 item 25) and air; g = 9.81 (the spec 6.1 table's).
 // Sensors at 0 (inboard), 90 (tangential) and 180 deg (outboard).
