@@ -1,4 +1,4 @@
-// Reference CSV reading against ../shared/validation/martin_moyce_1952_surge_front.csv (Martin and Moyce
+// Reference CSV reading against tests/validation/data/martin_moyce_1952_surge_front.csv (Martin and Moyce
 // 1952, Fig. 3, digitised: 10 points for a = 1.125 in, 9 for 2.25 in, columns series_a_in, T, Z).
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@ std::string read(const std::string& path) {
 }
 
 TEST(CsvTable, MartinMoyceSurgeFront) {
-  const std::string text = read(std::string(FSDYN_SHARED_DIR) + "/validation/martin_moyce_1952_surge_front.csv");
+  const std::string text = read(std::string(FSDYN_VALIDATION_DATA_DIR) + "/martin_moyce_1952_surge_front.csv");
   ASSERT_FALSE(text.empty());
   FieldViolations v;
   auto t = parse_csv(text, "--reference", v);

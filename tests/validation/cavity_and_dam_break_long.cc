@@ -1,5 +1,5 @@
 // Full-resolution validations (label `long`, `make validate`): lid-driven cavity on 128^2 at Re 100 and
-// 1000 against Ghia et al. (1982) with the tolerances of ../shared/validation/README.md (0.01 and 0.02), and
+// 1000 against Ghia et al. (1982) with the tolerances of tests/validation/data/README.md (0.01 and 0.02), and
 // the dam break on 40, 80 and 160 cells per 4a showing grid convergence of the front (spec 7.3 B3 criterion:
 // difference between the two finest grids < 3 % at T = 2) and Martin & Moyce agreement on the finest.
 #include <gtest/gtest.h>
@@ -7,9 +7,9 @@
 #include <algorithm>
 
 #include "solvers/common/memory_context.h"
-#include "tests/slosh/dam_break.h"
-#include "tests/slosh/ghia.h"
-#include "tests/slosh/linear_tank.h"
+#include "tests/validation/dam_break.h"
+#include "tests/validation/ghia.h"
+#include "tests/validation/linear_tank.h"
 
 namespace fsdyn::slosh {
 namespace {
@@ -23,13 +23,13 @@ void cavity_check(double re, int column, double tol, double end_time) {
   MemoryContext ctx;
   ASSERT_EQ(s.run(ctx).status, SolverStatus::kCompleted);
   double eu = 0;
-  for (auto [y, ref] : testing::read_csv_columns(FSDYN_SHARED_DIR "/validation/ghia_1982_u_vertical_centerline.csv", column))
+  for (auto [y, ref] : testing::read_csv_columns(FSDYN_VALIDATION_DATA_DIR "/ghia_1982_u_vertical_centerline.csv", column))
     eu = std::max(eu, std::abs(testing::cavity_u_centreline(s, y) - ref));
   EXPECT_LT(eu, tol) << "Re " << re;
   std::printf("cavity Re %g: max |u - u_Ghia| = %.4f at t = %g\n", re, eu, s.time());
   if (re == 100) {
     double ev = 0;
-    for (auto [x, ref] : testing::read_csv_columns(FSDYN_SHARED_DIR "/validation/ghia_1982_v_horizontal_centerline_re100.csv", 1))
+    for (auto [x, ref] : testing::read_csv_columns(FSDYN_VALIDATION_DATA_DIR "/ghia_1982_v_horizontal_centerline_re100.csv", 1))
       ev = std::max(ev, std::abs(testing::cavity_v_centreline(s, x) - ref));
     EXPECT_LT(ev, tol);
     std::printf("cavity Re 100: max |v - v_Ghia| = %.4f\n", ev);
@@ -40,7 +40,7 @@ TEST(Long, CavityRe100On128) { cavity_check(100, 1, 0.01, 40); }
 TEST(Long, CavityRe1000On128) { cavity_check(1000, 3, 0.02, 80); }
 
 // A9 at the spec's tolerance (spec 7.2: max error <= 5 % of the max amplitude, 0 < t <= 6 s) on 128 x 96:
-// antisymmetric part of the wall elevations against the modal solution (see sloshing_test.cc).
+// antisymmetric part of the wall elevations against the modal solution (see rectangular_tank_sloshing_test.cc).
 TEST(Long, ForcedTankOn128MeetsSpecTolerance) {
   auto p = testing::water_tank(1, 0.75, 0.5, 128, 96);
   const double w = 0.5 * testing::tank_omega(1, 1, 0.5), A = 0.01;

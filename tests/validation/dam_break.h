@@ -1,5 +1,5 @@
 // Dam break of spec 7.3 B4 (column a x 2a in a 4a x 4a box) and its comparison with the Martin & Moyce
-// (1952) surge front of ../shared/validation/martin_moyce_1952_surge_front.csv.
+// (1952) surge front of tests/validation/data/martin_moyce_1952_surge_front.csv.
 #pragma once
 
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "solvers/slosh/slosh_solver.h"
-#include "tests/slosh/ghia.h"
+#include "tests/validation/ghia.h"
 #include "tests/slosh/test_cases.h"
 
 namespace fsdyn::slosh::testing {
@@ -59,7 +59,7 @@ inline double front_at_time(const std::vector<std::pair<double, double>>& h, dou
 inline std::vector<double> martin_moyce_leads(const std::vector<std::pair<double, double>>& h) {
   std::vector<double> leads;
   // The CSV's first column is the series (a in inches); columns 1, 2 are T, Z.
-  std::ifstream in(FSDYN_SHARED_DIR "/validation/martin_moyce_1952_surge_front.csv");
+  std::ifstream in(FSDYN_VALIDATION_DATA_DIR "/martin_moyce_1952_surge_front.csv");
   std::string line;
   bool header = true;
   while (std::getline(in, line)) {

@@ -1,11 +1,11 @@
 // `compare` on a real slosh run (issue 9, "What must be true"): the dam break of Martin and Moyce (1952),
-// column a x 2a (a = 0.146 m, n^2 = 2) in a long tank (tests/results/martin_moyce_probe_row.json: 96 x 29
+// column a x 2a (a = 0.146 m, n^2 = 2) in a long tank (martin_moyce_probe_row.json beside this file: 96 x 29
 // cells, a probe at every cell centre), run through the slosh job into a MemoryContext, its surge front
 // derived from the probe row (results/run_data.h surge_front), scaled to T = t sqrt(2 g / a), Z = x / a and
-// compared with ../shared/validation/martin_moyce_1952_surge_front.csv, series a = 2.25 in (15 points, 9
+// compared with tests/validation/data/martin_moyce_1952_surge_front.csv, series a = 2.25 in (15 points, 9
 // inside the run's T <= 5.6), after one fitted time shift.
 //
-// Reference (../shared/validation/README.md): simulations lead the experiment by a near-constant 0.2-0.3 in
+// Reference (tests/validation/data/README.md): simulations lead the experiment by a near-constant 0.2-0.3 in
 // T (gate release); compare after one fitted time shift (docs/slosh.md B4: fsdyn leads by 0.136-0.261 on
 // 48^2; interFoam by ~0.21 on 160^2). So the shift must lie in [0.2, 0.35] (0.05 of grid allowance on the
 // README's range) and, after it, the front must match to an RMS of at most 0.15 in Z (2 % of the 8 covered).
@@ -36,7 +36,7 @@ std::string read(const std::string& path) {
 
 TEST(SurgeFrontValidation, MartinMoyceShiftAndError) {
   fsdyn::v1::RunSpec spec;
-  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(read(FSDYN_RESULTS_TEST_DIR "/martin_moyce_probe_row.json"), &spec).ok());
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(read(FSDYN_VALIDATION_DIR "/martin_moyce_probe_row.json"), &spec).ok());
   const jobs::JobKind* kind = jobs::find_job_kind(spec.kind_case());
   ASSERT_NE(kind, nullptr);
   FieldViolations bad;
@@ -71,7 +71,7 @@ TEST(SurgeFrontValidation, MartinMoyceShiftAndError) {
   std::vector<double> mt, mz;
   for (std::size_t k = 0; k < front->t.size(); ++k)
     if (std::isfinite(front->v[k])) mt.push_back(front->t[k] * t_scale), mz.push_back(front->v[k] / a);
-  auto table = parse_csv(read(std::string(FSDYN_SHARED_DIR) + "/validation/martin_moyce_1952_surge_front.csv"), "ref", v);
+  auto table = parse_csv(read(std::string(FSDYN_VALIDATION_DATA_DIR) + "/martin_moyce_1952_surge_front.csv"), "ref", v);
   ASSERT_TRUE(table);
   auto ref = select_curve(*table, {"", "", "series_a_in=2.25"}, "ref", v);
   ASSERT_TRUE(ref);
