@@ -1,5 +1,6 @@
 // Store is fsdyn's persistent state: runs (spec, state, queue position, progress, outcome), their channels and
-// their time histories, in one SQLite database (docs/design.md "Storage"; service-conventions.md section 3).
+// their time histories, in one SQLite database (docs/design.md "Storage"; service-conventions.md section 3), or
+// in PostgreSQL, which several fsdynd front-ends share (Store::open_url; docs/storage.md "PostgreSQL").
 //
 // Writes go through one writer thread in short batched transactions (WAL, synchronous=NORMAL, prepared
 // statements); reads use their own connections with busy_timeout, so readers never block the writer for long.
@@ -17,6 +18,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -135,6 +137,11 @@ struct StoreOptions {
   // cache released, so SQLite's memory stays bounded however many streams were open at the peak (issue 8
   // "resident memory stable").
   int max_idle_readers = 8;
+  // PostgreSQL only: how long a claimed run stays its claimer's without a heartbeat (renewed every third of
+  // it). A front-end that dies (SIGKILL, lost host) has its running runs requeued by another after this long;
+  // a slow heartbeat must not be mistaken for a death, hence seconds, not milliseconds. The URL parameter
+  // fsdyn_lease_ms sets it too (Store::open_url).
+  std::chrono::milliseconds lease_duration{30000};
 };
 
 class RunWriter;
@@ -147,6 +154,11 @@ class Store {
   // (schema newer than this build: "schema version N is newer than the newest this fsdyn knows (M)"),
   // DataLoss (integrity check failed), Internal (cannot open, migration failed; the message names the file).
   static std::unique_ptr<Store> open(const std::string& path, const StoreOptions& options, Status* status);
+  // Opens the store a URL names: "postgresql://..." or "postgres://..." (a libpq connection URI; the
+  // parameters that start with fsdyn_ are fsdyn's own and are removed before libpq sees the URI:
+  // fsdyn_lease_ms = StoreOptions::lease_duration), "sqlite:PATH", or a plain file path (SQLite, as open).
+  // The same contracts and errors as open; a PostgreSQL server that cannot be reached is Unavailable.
+  static std::unique_ptr<Store> open_url(const std::string& url, const StoreOptions& options, Status* status);
   virtual ~Store() = default;
 
   // --- runs ---
@@ -221,7 +233,15 @@ class Store {
   // PRAGMA integrity_check result: "ok" when healthy.
   virtual std::string integrity_check() = 0;
   // Flushes all pending writes and stops the writer thread; further writes fail. Called by the destructor.
+  // PostgreSQL: also gives up the leases of the runs this store claimed (a closed store runs nothing).
   virtual void close() = 0;
+
+  // Sets the function called (from a storage thread) with the id of a run that this store claimed when the
+  // run must stop for a reason that arrived through the database rather than this process: another
+  // front-end cancelled it (state CANCELLING), or this store lost its lease on it. The executor raises the
+  // run's stop flag. SQLite: never called (one process owns the file, and a cancel reaches the executor
+  // in-process).
+  virtual void set_stop_listener(std::function<void(const std::string& run_id)> listener) { (void)listener; }
 };
 
 // Appends samples of one run, row by row, batching them per channel into chunks committed by the store's
