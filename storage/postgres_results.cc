@@ -118,7 +118,7 @@ std::unique_ptr<RunWriter> PgStore::begin_results(const std::string& id, const s
                                                   Status* status) {
   Status local;
   Status& st = status ? *status : local;
-  st = validate_channels(channels);
+  st = closed_ ? closed_error() : validate_channels(channels);
   if (!st.ok()) return nullptr;
   int64_t generation = 0;
   try {
@@ -197,6 +197,7 @@ Status PgStore::finish_run(const std::string& id, RunState final_state, const Ru
     return Status::InvalidArgument(std::string("state: must be SUCCEEDED, FAILED or CANCELLED, got ") +
                                    to_string(final_state));
   }
+  if (closed_) return closed_error();
   drain_writes_of(id);
   try {
     auto c = pool_.lease();

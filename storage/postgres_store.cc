@@ -106,6 +106,7 @@ StatusOr<RunState> PgStore::lock_run(PgConn& c, const std::string& id) {
 // --- runs ---
 
 Status PgStore::insert_run(const RunRecord& run, std::optional<RunRecord>* existing) {
+  if (closed_) return closed_error();
   std::string problems;
   if (run.id.empty()) problems = "run.id: must not be empty";
   if (run.kind.empty()) problems += std::string(problems.empty() ? "" : "; ") + "run.kind: must not be empty";
@@ -243,6 +244,7 @@ RunPage PgStore::list_runs(const RunQuery& q) {
 }
 
 Status PgStore::delete_run(const std::string& id) {
+  if (closed_) return closed_error();
   try {
     auto c = pool_.lease();
     PgTransaction txn(*c);
@@ -265,6 +267,7 @@ Status PgStore::delete_run(const std::string& id) {
 // --- queue ---
 
 std::optional<RunRecord> PgStore::claim_next_run(const std::vector<std::string>& skip_owners) {
+  if (closed_) return std::nullopt;
   // The head of the queue, skipping rows another front-end is claiming this instant (SKIP LOCKED: it does
   // not wait for them, and never takes the same run), marked RUNNING with this store's lease, in one
   // statement. Served by the partial index runs_queue.
@@ -315,6 +318,7 @@ std::vector<std::string> PgStore::requeue_interrupted_runs(std::vector<std::stri
 }
 
 Status PgStore::requeue_run(const std::string& id, const std::string& note) {
+  if (closed_) return closed_error();
   drain_writes_of(id);
   try {
     auto c = pool_.lease();
@@ -338,6 +342,7 @@ Status PgStore::requeue_run(const std::string& id, const std::string& note) {
 }
 
 Status PgStore::request_cancel(const std::string& id, RunRecord* after) {
+  if (closed_) return closed_error();
   try {
     auto c = pool_.lease();
     PgTransaction txn(*c);
@@ -543,7 +548,8 @@ std::string PgStore::integrity_check() {
 }
 
 void PgStore::close() {
-  std::call_once(closed_, [this] {
+  std::call_once(close_once_, [this] {
+    closed_ = true;
     std::vector<std::shared_ptr<WriterBuffer>> live;
     {
       std::lock_guard lock(writers_mu_);

@@ -13,6 +13,7 @@
 // Thread safety: all public methods from any thread (store.h).
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -80,7 +81,9 @@ class PgStore : public Store {
   std::shared_ptr<PgWriteQueue> queue_;
   std::unique_ptr<PgNotifier> notifier_;
   std::unique_ptr<PgLeaseKeeper> leases_;
-  std::once_flag closed_;
+  std::once_flag close_once_;
+  std::atomic<bool> closed_{false};  // writes after close() are refused, as SQLite's closed queue does
+  Status closed_error() const { return Status::FailedPrecondition("store is closed"); }
 
   std::mutex writers_mu_;  // guards writers_
   std::unordered_map<std::string, std::weak_ptr<WriterBuffer>> writers_;

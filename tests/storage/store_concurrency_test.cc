@@ -10,18 +10,17 @@
 #include <thread>
 
 #include "storage/store.h"
-#include "temp_db.h"
+#include "backend.h"
 
 namespace fsdyn::storage {
 namespace {
 
 using testing::make_run;
-using testing::open_store;
-using testing::TempDir;
 
-TEST(StoreConcurrency, RacingInsertsAndClaimsAreExactlyOnce) {
-  TempDir dir;
-  auto store = open_store(dir);
+class StoreConcurrency : public testing::BackendTest {};
+
+TEST_P(StoreConcurrency, RacingInsertsAndClaimsAreExactlyOnce) {
+  auto store = open_store();
   constexpr int kThreads = 4, kPerThread = 150;
   // Threads t and t+1 (mod 4) share request ids: every request is sent twice, concurrently.
   std::vector<std::thread> producers;
@@ -72,12 +71,11 @@ TEST(StoreConcurrency, RacingInsertsAndClaimsAreExactlyOnce) {
 
 double value_of(int run, int channel, int64_t row) { return run * 1e6 + channel * 1e4 + static_cast<double>(row); }
 
-TEST(StoreConcurrency, WritersAndReadersAtOnce) {
-  TempDir dir;
+TEST_P(StoreConcurrency, WritersAndReadersAtOnce) {
   StoreOptions o;
   o.chunk_samples = 512;
   o.max_queued_bytes = 1 << 20;  // small, so backpressure is exercised
-  auto store = open_store(dir, o);
+  auto store = open_store(o);
   constexpr int kRuns = 4, kChannels = 3;
   constexpr int64_t kRows = 20'000;
   for (int r = 0; r < kRuns; ++r) ASSERT_TRUE(store->insert_run(make_run("w" + std::to_string(r), 0, r + 1), nullptr).ok());
@@ -147,6 +145,8 @@ TEST(StoreConcurrency, WritersAndReadersAtOnce) {
   }
   EXPECT_EQ(store->integrity_check(), "ok");
 }
+
+FSDYN_STORE_BACKENDS(StoreConcurrency);
 
 }  // namespace
 }  // namespace fsdyn::storage

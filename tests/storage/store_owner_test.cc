@@ -7,14 +7,14 @@
 #include <filesystem>
 
 #include "storage/store.h"
-#include "temp_db.h"
+#include "backend.h"
 
 namespace fsdyn::storage {
 namespace {
 
 using testing::make_run;
-using testing::open_store;
-using testing::TempDir;
+
+class StoreOwner : public testing::BackendTest {};
 
 RunRecord owned(const std::string& id, const std::string& owner, int priority = 0, Micros t = 0) {
   RunRecord r = make_run(id, priority, t);
@@ -22,9 +22,8 @@ RunRecord owned(const std::string& id, const std::string& owner, int priority = 
   return r;
 }
 
-TEST(StoreOwner, ListRunsByOwnerCountsOnlyTheirRuns) {
-  TempDir dir;
-  auto store = open_store(dir);
+TEST_P(StoreOwner, ListRunsByOwnerCountsOnlyTheirRuns) {
+  auto store = open_store();
   for (int i = 0; i < 5; ++i) ASSERT_TRUE(store->insert_run(owned("a" + std::to_string(i), "alice", 0, 100 + i), nullptr).ok());
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(store->insert_run(owned("b" + std::to_string(i), "bob", 0, 200 + i), nullptr).ok());
   RunQuery q;
@@ -43,9 +42,8 @@ TEST(StoreOwner, ListRunsByOwnerCountsOnlyTheirRuns) {
   EXPECT_EQ(store->list_runs(q).total, 0);
 }
 
-TEST(StoreOwner, ClaimPassesOverSkippedOwnersInQueueOrder) {
-  TempDir dir;
-  auto store = open_store(dir);
+TEST_P(StoreOwner, ClaimPassesOverSkippedOwnersInQueueOrder) {
+  auto store = open_store();
   // Queue order by priority then age: a-hi, b-hi, a-lo, b-lo.
   ASSERT_TRUE(store->insert_run(owned("a-hi", "alice", 5, 10), nullptr).ok());
   ASSERT_TRUE(store->insert_run(owned("b-hi", "bob", 5, 20), nullptr).ok());
@@ -59,12 +57,13 @@ TEST(StoreOwner, ClaimPassesOverSkippedOwnersInQueueOrder) {
   EXPECT_EQ(store->claim_next_run({"bob"})->id, "a-lo");
 }
 
-TEST(StoreOwner, CappedDatabaseFailsChunkWritesAsResourceExhausted) {
-  TempDir dir;
+// SQLite only: max_bytes is its page cap (PRAGMA max_page_count); a PostgreSQL server's disk is its own.
+TEST(StoreOwnerSqlite, CappedDatabaseFailsChunkWritesAsResourceExhausted) {
+  testing::TempDir dir;
   StoreOptions o;
   o.max_bytes = 1 << 20;  // 1 MiB = 64 pages of 16 KiB
   o.chunk_samples = 1024;
-  auto store = open_store(dir, o);
+  auto store = testing::open_store(dir, o);
   ASSERT_TRUE(store);
   ASSERT_TRUE(store->insert_run(make_run("r"), nullptr).ok());
   ASSERT_TRUE(store->claim_next_run());
@@ -90,6 +89,8 @@ TEST(StoreOwner, CappedDatabaseFailsChunkWritesAsResourceExhausted) {
   EXPECT_EQ(store->get_run("r")->state, RunState::kFailed);
   EXPECT_EQ(store->integrity_check(), "ok");
 }
+
+FSDYN_STORE_BACKENDS(StoreOwner);
 
 }  // namespace
 }  // namespace fsdyn::storage

@@ -4,18 +4,17 @@
 #include <gtest/gtest.h>
 
 #include "storage/store.h"
-#include "temp_db.h"
+#include "backend.h"
 
 namespace fsdyn::storage {
 namespace {
 
 using testing::make_run;
-using testing::open_store;
-using testing::TempDir;
 
-TEST(StoreQueue, ClaimsByPriorityThenOldestThenId) {
-  TempDir dir;
-  auto store = open_store(dir);
+class StoreQueue : public testing::BackendTest {};
+
+TEST_P(StoreQueue, ClaimsByPriorityThenOldestThenId) {
+  auto store = open_store();
   // (id, priority, create_time)
   const std::vector<std::tuple<std::string, int, Micros>> runs = {
       {"a", 0, 100}, {"b", 5, 300}, {"c", 5, 200}, {"d", -1, 50}, {"e", 0, 100}, {"f", 5, 200}};
@@ -33,9 +32,8 @@ TEST(StoreQueue, ClaimsByPriorityThenOldestThenId) {
   EXPECT_FALSE(store->claim_next_run());
 }
 
-TEST(StoreQueue, CancelFollowsTheStateMachine) {
-  TempDir dir;
-  auto store = open_store(dir);
+TEST_P(StoreQueue, CancelFollowsTheStateMachine) {
+  auto store = open_store();
   ASSERT_TRUE(store->insert_run(make_run("q", 0, 1), nullptr).ok());
   ASSERT_TRUE(store->insert_run(make_run("r", 9, 2), nullptr).ok());
   RunRecord after;
@@ -63,9 +61,8 @@ TEST(StoreQueue, CancelFollowsTheStateMachine) {
   EXPECT_FALSE(store->claim_next_run());
 }
 
-TEST(StoreQueue, FinishedRunsCannotBeCancelledOrFinishedAgain) {
-  TempDir dir;
-  auto store = open_store(dir);
+TEST_P(StoreQueue, FinishedRunsCannotBeCancelledOrFinishedAgain) {
+  auto store = open_store();
   ASSERT_TRUE(store->insert_run(make_run("s"), nullptr).ok());
   ASSERT_TRUE(store->insert_run(make_run("f"), nullptr).ok());
   // finish before claim: not RUNNING.
@@ -96,9 +93,8 @@ TEST(StoreQueue, FinishedRunsCannotBeCancelledOrFinishedAgain) {
   }
 }
 
-TEST(StoreQueue, CancellingRunMayStillSucceed) {
-  TempDir dir;
-  auto store = open_store(dir);
+TEST_P(StoreQueue, CancellingRunMayStillSucceed) {
+  auto store = open_store();
   ASSERT_TRUE(store->insert_run(make_run("r"), nullptr).ok());
   ASSERT_TRUE(store->claim_next_run());
   ASSERT_TRUE(store->request_cancel("r", nullptr).ok());
@@ -106,9 +102,8 @@ TEST(StoreQueue, CancellingRunMayStillSucceed) {
   EXPECT_EQ(store->get_run("r")->state, RunState::kSucceeded);
 }
 
-TEST(StoreQueue, RequeueRunDropsPartialResultsAndKeepsSeqMonotone) {
-  TempDir dir;
-  auto store = open_store(dir);
+TEST_P(StoreQueue, RequeueRunDropsPartialResultsAndKeepsSeqMonotone) {
+  auto store = open_store();
   ASSERT_TRUE(store->insert_run(make_run("r"), nullptr).ok());
   EXPECT_EQ(store->requeue_run("r", "n").code, Status::Code::kFailedPrecondition);  // QUEUED
   EXPECT_EQ(store->requeue_run("zz", "n").code, Status::Code::kNotFound);
@@ -140,10 +135,9 @@ TEST(StoreQueue, RequeueRunDropsPartialResultsAndKeepsSeqMonotone) {
   EXPECT_EQ(chunks[0].seq, 2);  // never reused
 }
 
-TEST(StoreQueue, RequeueInterruptedRunsAtStartUp) {
-  TempDir dir;
+TEST_P(StoreQueue, RequeueInterruptedRunsAtStartUp) {
   {
-    auto store = open_store(dir);
+    auto store = open_store();
     Micros t = 1;
     for (const char* id : {"queued", "running", "cancelling", "done"}) {
       ASSERT_TRUE(store->insert_run(make_run(id, id == std::string("queued") ? -5 : 0, t++), nullptr).ok());
@@ -160,7 +154,7 @@ TEST(StoreQueue, RequeueInterruptedRunsAtStartUp) {
     store->update_progress("running", {0.5, 0.25, 10, 3.0, 0});
     // Process "dies" with runs RUNNING and CANCELLING (the store is closed without finishing them).
   }
-  auto store = open_store(dir);
+  auto store = open_store();
   std::vector<std::string> cancelled;
   auto requeued = store->requeue_interrupted_runs(&cancelled);
   EXPECT_EQ(requeued, (std::vector<std::string>{"running"}));
@@ -182,9 +176,8 @@ TEST(StoreQueue, RequeueInterruptedRunsAtStartUp) {
   EXPECT_EQ(next->attempt, 2);
 }
 
-TEST(StoreQueue, ProgressIsStoredForRunningRunsOnly) {
-  TempDir dir;
-  auto store = open_store(dir);
+TEST_P(StoreQueue, ProgressIsStoredForRunningRunsOnly) {
+  auto store = open_store();
   ASSERT_TRUE(store->insert_run(make_run("r"), nullptr).ok());
   store->update_progress("r", {1.0, 0.5, 3, 2.0, 0});  // QUEUED: ignored
   auto w = store->begin_results("r", {{"x", "", "", 0}});  // not RUNNING: refused
@@ -199,6 +192,8 @@ TEST(StoreQueue, ProgressIsStoredForRunningRunsOnly) {
   EXPECT_DOUBLE_EQ(r->progress.eta_seconds, 0.0);
   EXPECT_GT(r->progress.update_time, 0);
 }
+
+FSDYN_STORE_BACKENDS(StoreQueue);
 
 }  // namespace
 }  // namespace fsdyn::storage

@@ -2,32 +2,29 @@
 // reads with trimmed edge chunks), flush on interval and at finish, retired writers, wait_for_change.
 // Reference for every read: the samples the test wrote, filtered independently in the test (brute force).
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include <cmath>
 #include <random>
 #include <thread>
 
 #include "storage/store.h"
-#include "temp_db.h"
+#include "backend.h"
 
 namespace fsdyn::storage {
 namespace {
 
 using testing::make_run;
-using testing::open_store;
-using testing::TempDir;
 using Clock = std::chrono::steady_clock;
 
 double value_of(int channel, int64_t row) { return channel * 1000.0 + std::sin(0.01 * static_cast<double>(row)); }
 
-class StoreResults : public ::testing::Test {
+class StoreResults : public testing::BackendTest {
  protected:
   void SetUp() override {
     StoreOptions o;
     o.chunk_samples = 100;
     o.first_chunk_samples = 0;  // exact 100-row chunks; the short first chunk has its own test
-    store_ = open_store(dir_, o);
+    store_ = open_store(o);
     ASSERT_TRUE(store_->insert_run(make_run("r"), nullptr).ok());
     ASSERT_TRUE(store_->claim_next_run());
   }
@@ -51,11 +48,10 @@ class StoreResults : public ::testing::Test {
   // Three samples per time value: repeated times across chunk boundaries.
   static double stepped(int64_t i) { return 0.1 * static_cast<double>(i / 3); }
 
-  TempDir dir_;
   std::unique_ptr<Store> store_;
 };
 
-TEST_F(StoreResults, RowsAreCutIntoChunksWithIncreasingSeq) {
+TEST_P(StoreResults, RowsAreCutIntoChunksWithIncreasingSeq) {
   auto w = begin(3);
   write(*w, 3, 0, 250, linear);
   EXPECT_EQ(w->samples_written(), 750);
@@ -85,7 +81,7 @@ TEST_F(StoreResults, RowsAreCutIntoChunksWithIncreasingSeq) {
   for (const auto& ch : channels) EXPECT_EQ(ch.samples, 250);
 }
 
-TEST_F(StoreResults, ReadChunksHonoursAfterSeqFilterAndSampleBudget) {
+TEST_P(StoreResults, ReadChunksHonoursAfterSeqFilterAndSampleBudget) {
   auto w = begin(3);
   write(*w, 3, 0, 250, linear);
   w->flush(true);
@@ -120,7 +116,7 @@ void expect_series_matches(Store& store, int channel, double t0, double t1, int6
   EXPECT_EQ(v, ev) << "window [" << t0 << ", " << t1 << "]";
 }
 
-TEST_F(StoreResults, ReadSeriesEqualsBruteForceOverRandomWindows) {
+TEST_P(StoreResults, ReadSeriesEqualsBruteForceOverRandomWindows) {
   auto w = begin(2);
   write(*w, 2, 0, 1234, linear);
   w->flush(true);
@@ -136,7 +132,7 @@ TEST_F(StoreResults, ReadSeriesEqualsBruteForceOverRandomWindows) {
   expect_series_matches(*store_, 1, -INFINITY, INFINITY, 1234, linear);
 }
 
-TEST_F(StoreResults, ReadSeriesKeepsRepeatedTimesAcrossChunkBoundaries) {
+TEST_P(StoreResults, ReadSeriesKeepsRepeatedTimesAcrossChunkBoundaries) {
   auto w = begin(1);
   write(*w, 1, 0, 1000, stepped);  // t = 0.1 * floor(i / 3): rows 99 and 100 share t = 3.3
   w->flush(true);
@@ -144,7 +140,7 @@ TEST_F(StoreResults, ReadSeriesKeepsRepeatedTimesAcrossChunkBoundaries) {
   expect_series_matches(*store_, 0, 3.3, 3.3, 1000, stepped);
 }
 
-TEST_F(StoreResults, ReadSeriesErrorsNameTheProblem) {
+TEST_P(StoreResults, ReadSeriesErrorsNameTheProblem) {
   auto w = begin(1);
   write(*w, 1, 0, 10, linear);
   w->flush(true);
@@ -157,11 +153,10 @@ TEST_F(StoreResults, ReadSeriesErrorsNameTheProblem) {
   EXPECT_EQ(store_->read_series("r", 0, NAN, 1, &t, &v).code, Status::Code::kInvalidArgument);
 }
 
-TEST_F(StoreResults, FirstRowIsCommittedAtOnceThenPartialChunksAfterFlushInterval) {
-  TempDir dir;
+TEST_P(StoreResults, FirstRowIsCommittedAtOnceThenPartialChunksAfterFlushInterval) {
   StoreOptions o;  // defaults: first_chunk_samples = 1, chunk_samples = 8192
   o.flush_interval = std::chrono::milliseconds(300);
-  auto store = open_store(dir, o);
+  auto store = open_store(o);
   ASSERT_TRUE(store->insert_run(make_run("live"), nullptr).ok());
   ASSERT_TRUE(store->claim_next_run());
   auto w = store->begin_results("live", {{"x", "", "", 0}});
@@ -181,7 +176,7 @@ TEST_F(StoreResults, FirstRowIsCommittedAtOnceThenPartialChunksAfterFlushInterva
   EXPECT_EQ(chunks[1].t, (std::vector<double>{0.1, 0.2, 0.30000000000000004}));
 }
 
-TEST_F(StoreResults, FinishRunCommitsTheOpenWritersSamplesFirst) {
+TEST_P(StoreResults, FinishRunCommitsTheOpenWritersSamplesFirst) {
   auto w = begin(2);
   write(*w, 2, 0, 130, linear);  // one full chunk per channel + 30 rows pending
   ASSERT_TRUE(store_->finish_run("r", RunState::kSucceeded, {}, "").ok());
@@ -193,7 +188,7 @@ TEST_F(StoreResults, FinishRunCommitsTheOpenWritersSamplesFirst) {
   EXPECT_EQ(store_->get_run("r")->last_seq, 4);
 }
 
-TEST_F(StoreResults, DroppingTheWriterFlushesIt) {
+TEST_P(StoreResults, DroppingTheWriterFlushesIt) {
   {
     auto w = begin(1);
     write(*w, 1, 0, 5, linear);
@@ -201,7 +196,7 @@ TEST_F(StoreResults, DroppingTheWriterFlushesIt) {
   EXPECT_EQ(store_->channels("r")[0].samples, 5);
 }
 
-TEST_F(StoreResults, RowsWithTooFewOrTooManyValues) {
+TEST_P(StoreResults, RowsWithTooFewOrTooManyValues) {
   auto w = begin(2);
   const double vals[3] = {1, 2, 3};
   w->append_row(0.0, vals, 3);  // extra value ignored
@@ -214,7 +209,7 @@ TEST_F(StoreResults, RowsWithTooFewOrTooManyValues) {
   EXPECT_TRUE(std::isnan(chunks[0].v[1]));
 }
 
-TEST_F(StoreResults, SecondBeginResultsRetiresTheFirstWriter) {
+TEST_P(StoreResults, SecondBeginResultsRetiresTheFirstWriter) {
   auto w1 = begin(1);
   write(*w1, 1, 0, 150, linear);
   w1->flush(true);
@@ -231,7 +226,7 @@ TEST_F(StoreResults, SecondBeginResultsRetiresTheFirstWriter) {
   EXPECT_EQ(chunks[0].t.size(), 10u);
 }
 
-TEST_F(StoreResults, BeginResultsValidatesChannels) {
+TEST_P(StoreResults, BeginResultsValidatesChannels) {
   Status st;
   EXPECT_FALSE(store_->begin_results("r", {}, &st));
   EXPECT_EQ(st.code, Status::Code::kInvalidArgument);
@@ -243,26 +238,19 @@ TEST_F(StoreResults, BeginResultsValidatesChannels) {
   EXPECT_EQ(st.code, Status::Code::kNotFound);
 }
 
-TEST_F(StoreResults, DeleteRemovesChunksFromTheFile) {
+TEST_P(StoreResults, DeleteRemovesChunksFromTheFile) {
   auto w = begin(4);
   write(*w, 4, 0, 500, linear);
   ASSERT_TRUE(store_->finish_run("r", RunState::kSucceeded, {}, "").ok());
   ASSERT_TRUE(store_->delete_run("r").ok());
   EXPECT_TRUE(store_->read_chunks("r", 0, {}, 1 << 20).empty());
-  // Independent check through a separate SQLite connection: no chunk or channel row is left.
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open_v2(dir_.file("t.db").c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  // Independent check through a separate connection to the database: no chunk or channel row is left.
   for (const char* sql : {"SELECT count(*) FROM chunks", "SELECT count(*) FROM channels", "SELECT count(*) FROM runs"}) {
-    sqlite3_stmt* s = nullptr;
-    ASSERT_EQ(sqlite3_prepare_v2(db, sql, -1, &s, nullptr), SQLITE_OK);
-    ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
-    EXPECT_EQ(sqlite3_column_int64(s, 0), 0) << sql;
-    sqlite3_finalize(s);
+    EXPECT_EQ(db().query_int(sql), 0) << sql;
   }
-  sqlite3_close(db);
 }
 
-TEST_F(StoreResults, WaitForChangeWakesOnStateChangeAndTimesOut) {
+TEST_P(StoreResults, WaitForChangeWakesOnStateChangeAndTimesOut) {
   EXPECT_EQ(store_->wait_for_change("zz", 0, Clock::now() + std::chrono::seconds(5)), -1);
   // No change: returns at the deadline, not before.
   auto start = Clock::now();
@@ -285,16 +273,12 @@ TEST_F(StoreResults, WaitForChangeWakesOnStateChangeAndTimesOut) {
   EXPECT_LT(Clock::now() - start, std::chrono::seconds(1));
 }
 
-TEST_F(StoreResults, MalformedChunkIsDataLossForSeriesAndEmptyForStreams) {
+TEST_P(StoreResults, MalformedChunkIsDataLossForSeriesAndEmptyForStreams) {
   auto w = begin(1);
   write(*w, 1, 0, 250, linear);
   w->flush(true);
   // Damage chunk seq 2 behind the store's back: its v blob loses a byte.
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open_v2(dir_.file("t.db").c_str(), &db, SQLITE_OPEN_READWRITE, nullptr), SQLITE_OK);
-  sqlite3_busy_timeout(db, 5000);
-  ASSERT_EQ(sqlite3_exec(db, "UPDATE chunks SET v = substr(v, 2) WHERE seq = 2", nullptr, nullptr, nullptr), SQLITE_OK);
-  sqlite3_close(db);
+  db().exec("UPDATE chunks SET v = substr(v, 2) WHERE seq = 2");
   std::vector<double> t, v;
   Status st = store_->read_series("r", 0, 0.0, 100.0, &t, &v);
   EXPECT_EQ(st.code, Status::Code::kDataLoss);
@@ -323,7 +307,7 @@ TEST(StoreStates, NamesAndTerminality) {
   EXPECT_EQ(static_cast<int>(RunState::kCancelled), 6);
 }
 
-TEST_F(StoreResults, WritesAfterCloseAreRefused) {
+TEST_P(StoreResults, WritesAfterCloseAreRefused) {
   auto w = begin(1);
   store_->close();
   EXPECT_EQ(store_->insert_run(make_run("late"), nullptr).code, Status::Code::kFailedPrecondition);
@@ -331,6 +315,8 @@ TEST_F(StoreResults, WritesAfterCloseAreRefused) {
   w->flush(true);  // must not hang or crash
   EXPECT_EQ(store_->channels("r")[0].samples, 0);  // reads still work
 }
+
+FSDYN_STORE_BACKENDS(StoreResults);
 
 }  // namespace
 }  // namespace fsdyn::storage

@@ -7,18 +7,17 @@
 #include <set>
 
 #include "storage/store.h"
-#include "temp_db.h"
+#include "backend.h"
 
 namespace fsdyn::storage {
 namespace {
 
 using testing::make_run;
-using testing::open_store;
-using testing::TempDir;
 
-TEST(StoreRuns, InsertThenGetReturnsEveryField) {
-  TempDir dir;
-  auto store = open_store(dir);
+class StoreRuns : public testing::BackendTest {};
+
+TEST_P(StoreRuns, InsertThenGetReturnsEveryField) {
+  auto store = open_store();
   RunRecord r = make_run("r1", 7, 1'700'000'000'000'000);
   r.request_id = "req-1";
   r.labels = {{"campaign", "a"}, {"tank", "t2"}};
@@ -45,18 +44,16 @@ TEST(StoreRuns, InsertThenGetReturnsEveryField) {
   EXPECT_FALSE(store->get_run("nope"));
 }
 
-TEST(StoreRuns, ZeroCreateTimeMeansNow) {
-  TempDir dir;
-  auto store = open_store(dir);
+TEST_P(StoreRuns, ZeroCreateTimeMeansNow) {
+  auto store = open_store();
   ASSERT_TRUE(store->insert_run(make_run("r1"), nullptr).ok());
   using namespace std::chrono;
   const Micros now = duration_cast<microseconds>(system_clock::now().time_since_epoch()).count();
   EXPECT_NEAR(static_cast<double>(store->get_run("r1")->create_time), static_cast<double>(now), 5e6);
 }
 
-TEST(StoreRuns, RepeatedRequestIdReturnsTheFirstRun) {
-  TempDir dir;
-  auto store = open_store(dir);
+TEST_P(StoreRuns, RepeatedRequestIdReturnsTheFirstRun) {
+  auto store = open_store();
   RunRecord a = make_run("a");
   a.request_id = "same";
   std::optional<RunRecord> existing;
@@ -76,9 +73,8 @@ TEST(StoreRuns, RepeatedRequestIdReturnsTheFirstRun) {
   EXPECT_EQ(store->list_runs({}).total, 3);
 }
 
-TEST(StoreRuns, BadInsertsNameTheField) {
-  TempDir dir;
-  auto store = open_store(dir);
+TEST_P(StoreRuns, BadInsertsNameTheField) {
+  auto store = open_store();
   RunRecord r;
   Status st = store->insert_run(r, nullptr);
   EXPECT_EQ(st.code, Status::Code::kInvalidArgument);
@@ -89,10 +85,10 @@ TEST(StoreRuns, BadInsertsNameTheField) {
   EXPECT_EQ(st.code, Status::Code::kAlreadyExists);
 }
 
-class StoreListing : public ::testing::Test {
+class StoreListing : public testing::BackendTest {
  protected:
   void SetUp() override {
-    store_ = open_store(dir_);
+    store_ = open_store();
     // 30 runs: kinds alternate, priorities cycle 0..4, labels on every third, strictly increasing create time
     // with two ties to exercise the id tie-break.
     for (int i = 0; i < 30; ++i) {
@@ -112,12 +108,11 @@ class StoreListing : public ::testing::Test {
     for (const auto& r : p.runs) out.push_back(r.id);
     return out;
   }
-  TempDir dir_;
   std::unique_ptr<Store> store_;
   std::vector<RunRecord> all_;
 };
 
-TEST_F(StoreListing, FiltersAreAndedAndCounted) {
+TEST_P(StoreListing, FiltersAreAndedAndCounted) {
   RunQuery q;
   q.kind = "slosh";
   q.min_priority = 2;
@@ -155,7 +150,7 @@ TEST_F(StoreListing, FiltersAreAndedAndCounted) {
   EXPECT_EQ(store_->list_runs(none).total, 0);
 }
 
-TEST_F(StoreListing, OrdersMatchAnIndependentSort) {
+TEST_P(StoreListing, OrdersMatchAnIndependentSort) {
   auto sorted = all_;
   std::sort(sorted.begin(), sorted.end(), [](const RunRecord& a, const RunRecord& b) {
     if (a.priority != b.priority) return a.priority > b.priority;
@@ -177,7 +172,7 @@ TEST_F(StoreListing, OrdersMatchAnIndependentSort) {
   }
 }
 
-TEST_F(StoreListing, PagesCoverTheSetExactlyOnce) {
+TEST_P(StoreListing, PagesCoverTheSetExactlyOnce) {
   RunQuery q;
   q.limit = 7;
   std::set<std::string> seen;
@@ -197,9 +192,8 @@ TEST_F(StoreListing, PagesCoverTheSetExactlyOnce) {
   EXPECT_EQ(page.total, 30);
 }
 
-TEST(StoreRuns, DeleteRemovesTheRunAndRefusesRunningOnes) {
-  TempDir dir;
-  auto store = open_store(dir);
+TEST_P(StoreRuns, DeleteRemovesTheRunAndRefusesRunningOnes) {
+  auto store = open_store();
   RunRecord r = make_run("r1");
   r.labels = {{"k", "v"}};
   ASSERT_TRUE(store->insert_run(r, nullptr).ok());
@@ -221,6 +215,9 @@ TEST(StoreRuns, DeleteRemovesTheRunAndRefusesRunningOnes) {
   // The id is free again.
   EXPECT_TRUE(store->insert_run(make_run(other), nullptr).ok());
 }
+
+FSDYN_STORE_BACKENDS(StoreListing);
+FSDYN_STORE_BACKENDS(StoreRuns);
 
 }  // namespace
 }  // namespace fsdyn::storage
