@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   CLI::App app{"fsdynd: fluid-structure dynamics simulation server"};
   app.set_config("--config", "", "Read options from a config file (key = value, same names as the flags)");
   app.add_option("--db", cfg.db_path, "SQLite database file (default: $XDG_DATA_HOME/fsdyn/fsdyn.db)");
+  app.add_option("--store", cfg.store_url, "Store URL instead of --db: postgresql://user@host:port/db (several fsdynd on one database; docs/storage.md)");
   app.add_option("--host", cfg.host, "Address to listen on")->capture_default_str();
   app.add_option("--grpc-port", cfg.grpc_port, "gRPC port (0 = any free port)")->capture_default_str()->check(CLI::Range(0, 65535));
   app.add_option("--http-port", cfg.http_port, "HTTP/JSON port (0 = any free port, -1 = off)")->capture_default_str()->check(CLI::Range(-1, 65535));

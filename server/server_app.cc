@@ -28,6 +28,14 @@ std::string read_file(const std::string& path, bool* ok) {
   *ok = static_cast<bool>(in) || in.eof();
   return text.str();
 }
+// A store URL for logs and errors: the password of postgresql://user:password@host/... replaced by "***".
+std::string redact_password(const std::string& url) {
+  const size_t scheme = url.find("://"), at = url.find('@');
+  if (scheme == std::string::npos || at == std::string::npos || at < scheme) return url;
+  const size_t colon = url.find(':', scheme + 3);
+  if (colon == std::string::npos || colon > at) return url;
+  return url.substr(0, colon + 1) + "***" + url.substr(at);
+}
 }  // namespace
 
 bool ServerApp::start(std::string* error) {
@@ -76,6 +84,9 @@ bool ServerApp::start(std::string* error) {
   }
 
   storage::Status st;
+  // --store postgresql://...: several front-ends share one database (docs/storage.md "PostgreSQL"); db_path
+  // then only places the default artifact folder.
+  const bool by_url = !config_.store_url.empty();
   if (config_.db_path.empty()) {
     config_.db_path = storage::default_database_path(&st);
     if (!st.ok()) {
@@ -85,9 +96,9 @@ bool ServerApp::start(std::string* error) {
   }
   storage::StoreOptions so;
   so.max_bytes = config_.db_max_bytes;
-  store_ = storage::Store::open(config_.db_path, so, &st);
+  store_ = by_url ? storage::Store::open_url(config_.store_url, so, &st) : storage::Store::open(config_.db_path, so, &st);
   if (!store_) {
-    *error = "cannot open database " + config_.db_path + ": " + st.message;
+    *error = "cannot open " + (by_url ? "store " + redact_password(config_.store_url) : "database " + config_.db_path) + ": " + st.message;
     return false;
   }
   std::vector<std::string> cancelled_at_start;
@@ -105,6 +116,8 @@ bool ServerApp::start(std::string* error) {
                          ? (std::filesystem::path(config_.db_path).parent_path() / "fsdyn-artifacts").string()
                          : config_.artifact_dir;
   executor_ = std::make_unique<LocalExecutor>(*store_, eo);
+  // A cancel made through another front-end (or a lost lease) reaches this one's worker via the store.
+  store_->set_stop_listener([exec = executor_.get()](const std::string& id) { exec->cancel(id); });
   service_ = std::make_unique<RunService>(*store_, *executor_, config_.limits, auth);
 
   grpc::EnableDefaultHealthCheckService(true);
@@ -146,7 +159,7 @@ bool ServerApp::start(std::string* error) {
   executor_->start();
   executor_->wake();  // runs left in the queue by an earlier process
   log_event(LogLevel::kInfo, "server_started",
-            {{"db", config_.db_path}, {"grpc_port", grpc_port_}, {"http_port", http_port_}, {"workers", eo.workers},
+            {{"db", by_url ? redact_password(config_.store_url) : config_.db_path}, {"grpc_port", grpc_port_}, {"http_port", http_port_}, {"workers", eo.workers},
              {"auth", auth ? "tokens" : "off"}, {"users", static_cast<int64_t>(tokens->size())},
              {"tls", tls ? (config_.tls_client_ca.empty() ? "on" : "mtls") : "off"}});
   return true;

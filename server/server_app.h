@@ -20,6 +20,7 @@ namespace fsdyn::server {
 
 struct ServerConfig {
   std::string db_path;          // empty = storage::default_database_path()
+  std::string store_url;        // when set, the store instead of db_path: postgresql://... (storage::Store::open_url)
   std::string host = "127.0.0.1";
   int grpc_port = 7450;         // 0 = any free port
   int http_port = 7451;         // 0 = any free port; -1 = no HTTP gateway

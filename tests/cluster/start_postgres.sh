@@ -5,7 +5,8 @@
 # as root: the script then creates the system user fsdyn-pg and runs the server as it with runuser), listening
 # on 127.0.0.1 on a free port and on a unix socket in that folder. Writes STATE_DIR/url (the libpq URL of the
 # database "fsdyn", user "fsdyn", trust authentication on loopback only) and STATE_DIR/cluster (the folder,
-# for stop_postgres.sh). Exits non-zero with a message naming what is missing when PostgreSQL 15 is not
+# for stop_postgres.sh). FSDYN_PG_DURABLE=1 keeps fsync on (benchmarks: figures of a durable server; the tests
+# turn it off, a throwaway cluster never needs to survive a power cut). Exits non-zero with a message naming what is missing when PostgreSQL 15 is not
 # installed: the tests that need it must fail, not skip (make deps installs postgresql-15).
 set -eu
 state=${1:?usage: start_postgres.sh STATE_DIR}
@@ -42,8 +43,10 @@ run_as "$bindir/initdb" -D "$cluster/data" -U fsdyn -A trust -E UTF8 --locale=C.
 }
 # Test settings: fsync off (a test cluster never outlives the machine's uptime), small shared buffers (up to
 # eight engineers share the machine), enough connections for two front-ends and the parallel tests.
+durability="-c fsync=off -c full_page_writes=off"
+[ "${FSDYN_PG_DURABLE:-0}" = 1 ] && durability=""
 run_as "$bindir/pg_ctl" -D "$cluster/data" -l "$cluster/postgres.log" -w -t 60 start \
-  -o "-c listen_addresses=127.0.0.1 -p $port -k $cluster -c fsync=off -c full_page_writes=off \
+  -o "-c listen_addresses=127.0.0.1 -p $port -k $cluster $durability \
       -c shared_buffers=64MB -c max_connections=200" >/dev/null || {
   cat "$cluster/postgres.log" >&2
   echo "start_postgres.sh: pg_ctl start failed" >&2

@@ -81,3 +81,10 @@ if(py_ok)
 else()
   message(STATUS "tests/integration: no python3 with grpcio/protobuf or no grpc_python_plugin; Python client test skipped")
 endif()
+
+# Several fsdynd front-ends on one PostgreSQL (docs/storage.md "PostgreSQL"), in the cluster of the CTest
+# fixture "postgres" (tests/storage/CMakeLists.txt, tests/cluster/start_postgres.sh). About 40 s.
+add_executable(fsdyn_postgres_frontends_tests postgres_frontends_test.cc)
+target_link_libraries(fsdyn_postgres_frontends_tests PRIVATE fsdyn_integration_harness fsdyn_storage GTest::gtest_main)
+gtest_discover_tests(fsdyn_postgres_frontends_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 300
+                     FIXTURES_REQUIRED postgres ENVIRONMENT "${FSDYN_PG_TEST_ENV}")
