@@ -84,6 +84,16 @@ struct Run {
   bool ok = false;
 };
 
+// Per-stage split of the run's CPU time (StageProfile).
+void print_profile(const StageProfile& p) {
+  const double total = p.total_cpu();
+  std::printf("  CPU per stage:");
+  for (int i = 0; i < kStageCount; ++i)
+    if (p.cpu_seconds[i] > 0.0005 * total)
+      std::printf(" %s %.2f s (%.0f %%);", stage_name(Stage(i)), p.cpu_seconds[i], 100 * p.cpu_seconds[i] / total);
+  std::printf("\n");
+}
+
 Run run_fsdyn(int n, int threads, double sigma, double cfl, double t_end, double ts) {
   SloshSolver s(dam(n, threads, sigma, cfl));
   Run r;
@@ -103,6 +113,7 @@ Run run_fsdyn(int n, int threads, double sigma, double cfl, double t_end, double
   r.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   r.steps = long(s.steps());
   r.ok = true;
+  print_profile(s.profile());
   std::printf(
       "fsdyn %dx%d sigma %.3g cfl %.2g threads %d: %ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step "
       "(wall), %.3f (cpu), %.1f MG-PCG its/step, volume error %.2e\n",
@@ -168,12 +179,8 @@ void print_fronts(const char* what, const History& a, const History& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // OpenMP threads that wait at a barrier spin by default; on a shared machine that turns 2 threads into a
-  // 100x slow-down. The runtime reads OMP_WAIT_POLICY only at start-up, so re-execute with it set.
-  if (!std::getenv("OMP_WAIT_POLICY")) {
-    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
-    execv("/proc/self/exe", argv);
-  }
+  // The wait policy of the OpenMP threads (passive unless the environment says otherwise) is the solver
+  // library's own choice (solvers/slosh/thread_policy.h).
   int n = 160;
   double sigma = 0.07, cfl = 0.4, maxco = 1;
   std::string interfoam = "run";

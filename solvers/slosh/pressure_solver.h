@@ -42,25 +42,43 @@ class PressureSolver {
   PressureSolveStats solve(std::vector<double> b, std::vector<double>& p, double abs_tol, int max_iter);
 
   // y = A x on the fine level.
-  void apply(const std::vector<double>& x, std::vector<double>& y) const { apply_level(0, x, y); }
+  void apply(const std::vector<double>& x, std::vector<double>& y);
 
   int level_count() const { return static_cast<int>(levels_.size()); }
 
  private:
+  // Cell arrays that smoothing and apply_level read at the six neighbours are padded by `guard` entries on
+  // each side (one row in 2D, one plane in 3D), so the stencil loops need no boundary tests: a neighbour
+  // beyond the grid is read from the padding (zeros) or the adjacent row, always times a boundary
+  // conductance, which is zero.
+  struct Padded {
+    std::vector<double> storage;
+    std::size_t guard = 0;
+    void assign(std::size_t cells, std::size_t g) { guard = g; storage.assign(cells + 2 * g, 0.0); }
+    double* data() { return storage.data() + guard; }
+    const double* data() const { return storage.data() + guard; }
+  };
   struct Level {
     std::array<int, 3> n{1, 1, 1};
     std::array<std::vector<double>, 3> t;  // conductances on the faces of this level
     std::vector<double> diag;
-    std::vector<double> x, b, r;           // work arrays of the V-cycle
+    Padded x;                              // V-cycle correction
+    std::vector<double> b, r;              // V-cycle right side and residual
     std::size_t cells() const { return std::size_t(n[0]) * n[1] * n[2]; }
+    std::size_t guard() const { return n[2] > 1 ? std::size_t(n[0]) * n[1] : std::size_t(n[0]); }
     std::size_t fidx(int d, int i, int j, int k) const {
       const int f0 = n[0] + (d == 0), f1 = n[1] + (d == 1);
       return std::size_t(i) + std::size_t(f0) * (j + std::size_t(f1) * k);
     }
   };
 
-  void apply_level(int l, const std::vector<double>& x, std::vector<double>& y) const;
+  // y = A x on level l; x points into a Padded array of that level.
+  void apply_level(int l, const double* x, double* y) const;
+  template <bool kThreeD>
+  void apply_rows(const Level& l, const double* x, double* y) const;
   void smooth(int l, int colour_first, int sweeps);
+  template <bool kThreeD>
+  void smooth_colour(Level& l, int colour);
   void vcycle(int l);
   void precondition(const std::vector<double>& r, std::vector<double>& z);
 
@@ -68,7 +86,8 @@ class PressureSolver {
   std::vector<Level> levels_;
   // CG work arrays, kept between solves: allocating and zeroing four cell arrays per step cost ~5 % of a
   // tank step (perf, 12 cells per radius).
-  std::vector<double> r_, z_, q_, ap_;
+  std::vector<double> r_, z_, ap_;
+  Padded q_;  // the search direction (and the initial guess at the start), read by apply_level
 };
 
 }  // namespace fsdyn::slosh

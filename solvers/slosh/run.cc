@@ -7,9 +7,6 @@
 #include <cmath>
 #include <cstdio>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "solvers/slosh/slosh_solver.h"
 #include "solvers/slosh/vtk_writer.h"
@@ -40,9 +37,7 @@ void SloshSolver::write_fields(SolverContext& ctx, int index,
 }
 
 SolverOutcome SloshSolver::run(SolverContext& ctx) {
-#ifdef _OPENMP
-  if (params_.threads > 0) omp_set_num_threads(params_.threads);
-#endif
+  apply_thread_policy();
   const auto wall0 = std::chrono::steady_clock::now();
   std::vector<ChannelInfo> ch = {
       {"dt", "s", "time step"},

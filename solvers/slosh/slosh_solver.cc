@@ -4,7 +4,9 @@
 #include <cassert>
 #include <cmath>
 
+#include "solvers/slosh/grid_loops.h"
 #include "solvers/slosh/surface_tension.h"
+#include "solvers/slosh/thread_policy.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -13,16 +15,6 @@
 namespace fsdyn::slosh {
 namespace {
 
-// van Leer-limited upwind value at a face between q0 (upwind) and qp (downwind); qm is the value upwind of
-// q0 (has_m false at a boundary: first order).
-inline double limited(double qm, double q0, double qp, bool has_m) {
-  if (!has_m) return q0;
-  const double dq = qp - q0;
-  if (dq == 0) return q0;
-  const double r = (q0 - qm) / dq, ar = std::abs(r);
-  return q0 + 0.5 * (r + ar) / (1 + ar) * dq;
-}
-
 CutCellGeometry geometry_of(const SloshParams& p) {
   return p.geometry ? *p.geometry : make_box_geometry(p.box);
 }
@@ -30,7 +22,8 @@ CutCellGeometry geometry_of(const SloshParams& p) {
 }  // namespace
 
 SloshSolver::SloshSolver(const SloshParams& params)
-    : params_(params), grid_(geometry_of(params)), motion_(params.motion), pressure_(grid_) {
+    : params_(params), grid_(geometry_of(params)), motion_(params.motion), pressure_(grid_),
+      governor_(params.threads, grid_.cell_count()) {
   vertical_ = grid_.dim() == 3 ? 2 : 1;
   for (int d = 0; d < 3; ++d) phi_ref_[d] = grid_.origin(d) + 0.5 * grid_.n(d) * grid_.h(d);
   if (grid_.dim() == 2) phi_ref_[2] = 0;
@@ -109,130 +102,6 @@ Vec3 SloshSolver::face_centre(int d, int i, int j, int k) const {
   return x;
 }
 
-void SloshSolver::update_face_properties() {
-  for (int d = 0; d < grid_.dim(); ++d) {
-    const int f0 = grid_.fn(d, 0), f1 = grid_.fn(d, 1), f2 = grid_.fn(d, 2);
-    const std::size_t cs = grid_.cell_stride(d);
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < f2; ++k)
-      for (int j = 0; j < f1; ++j)
-        for (int i = 0; i < f0; ++i) {
-          const std::size_t f = grid_.face(d, i, j, k);
-          const int id[3] = {i, j, k};
-          if (id[d] == 0 || id[d] == grid_.n(d)) { rho_face_[d][f] = params_.gas.density; continue; }
-          const std::size_t hi = grid_.cell(i, j, k), lo = hi - cs;
-          const double ol = grid_.open(lo), oh = grid_.open(hi);
-          rho_face_[d][f] = ol + oh > 0 ? (ol * cell_density(lo) + oh * cell_density(hi)) / (ol + oh)
-                                        : 0.5 * (cell_density(lo) + cell_density(hi));
-        }
-  }
-}
-
-void SloshSolver::advect_momentum(double dt) {
-  const int dim = grid_.dim();
-  std::array<std::vector<double>, 3> rho_new, u_new;
-  for (int d = 0; d < dim; ++d) {
-    const std::size_t nf = grid_.face_count(d);
-    std::vector<double> rho = rho_face_[d], mom(nf);
-    for (std::size_t f = 0; f < nf; ++f) mom[f] = rho_face_[d][f] * u_[d][f];
-    const int f0 = grid_.fn(d, 0), f1 = grid_.fn(d, 1), f2 = grid_.fn(d, 2);
-    for (int e = 0; e < dim; ++e) {
-      const std::size_t se = grid_.face_stride(d, e);
-      const int ne = grid_.fn(d, e);
-      std::vector<double> mflux(nf, 0.0), pflux(nf, 0.0);  // through the upper e-face of each CV
-      const double area_e = grid_.face_area(e);
-#pragma omp parallel for collapse(2) schedule(static)
-      for (int k = 0; k < f2; ++k)
-        for (int j = 0; j < f1; ++j)
-          for (int i = 0; i < f0; ++i) {
-            const int id[3] = {i, j, k};
-            const std::size_t P = grid_.face(d, i, j, k);
-            double U;
-            if (e == d) {
-              if (id[d] >= grid_.n(d)) continue;
-              U = 0.5 * (grid_.aperture(d, P) * u_[d][P] + grid_.aperture(d, P + se) * u_[d][P + se]) * area_e;
-            } else {
-              if (id[e] + 1 >= grid_.n(e) || id[d] == 0 || id[d] == grid_.n(d)) continue;
-              int cl[3] = {i, j, k};
-              cl[d] -= 1;
-              cl[e] += 1;
-              int cr[3] = {i, j, k};
-              cr[e] += 1;
-              const std::size_t fl = grid_.face(e, cl[0], cl[1], cl[2]), fr = grid_.face(e, cr[0], cr[1], cr[2]);
-              U = 0.5 * (grid_.aperture(e, fl) * u_[e][fl] + grid_.aperture(e, fr) * u_[e][fr]) * area_e;
-            }
-            if (U == 0) continue;
-            double rf, uf;
-            if (U > 0) {
-              // The far point of the limiter stencil must carry a velocity (closed faces do not).
-              const bool has = id[e] >= 1 && grid_.active_face(d, P - se);
-              const std::size_t m = has ? P - se : P;
-              rf = limited(rho[m], rho[P], rho[P + se], has);
-              uf = limited(u_[d][m], u_[d][P], u_[d][P + se], has);
-            } else {
-              const bool has = id[e] + 2 < ne && grid_.active_face(d, P + 2 * se);
-              const std::size_t m = has ? P + 2 * se : P;
-              rf = limited(rho[m], rho[P + se], rho[P], has);
-              uf = limited(u_[d][m], u_[d][P + se], u_[d][P], has);
-            }
-            mflux[P] = U * rf;
-            pflux[P] = U * rf * uf;
-          }
-#pragma omp parallel for collapse(2) schedule(static)
-      for (int k = 0; k < f2; ++k)
-        for (int j = 0; j < f1; ++j)
-          for (int i = 0; i < f0; ++i) {
-            const int id[3] = {i, j, k};
-            const std::size_t P = grid_.face(d, i, j, k);
-            if (!grid_.active_face(d, P)) continue;
-            const double w = dt / grid_.face_volume(d, P);
-            double m_out = mflux[P], p_out = pflux[P];
-            if (id[e] >= 1) { m_out -= mflux[P - se]; p_out -= pflux[P - se]; }
-            rho_face_[d][P] -= w * m_out;
-            mom[P] -= w * p_out;
-          }
-    }
-    rho_new[d] = std::move(rho);  // unused: kept for clarity of the two-array update above
-    u_new[d].assign(nf, 0.0);
-    for (std::size_t f = 0; f < nf; ++f)
-      u_new[d][f] = grid_.active_face(d, f) && rho_face_[d][f] > 0 ? mom[f] / rho_face_[d][f] : 0.0;
-  }
-  for (int d = 0; d < dim; ++d) u_[d] = std::move(u_new[d]);
-}
-
-void SloshSolver::add_body_forces(double dt, const MotionState& ms) {
-  const bool rotating = dot(ms.omega, ms.omega) > 0 || dot(ms.omega_dot, ms.omega_dot) > 0;
-  if (!rotating) return;
-  const int dim = grid_.dim();
-  std::array<std::vector<double>, 3> un = u_;
-  for (int d = 0; d < dim; ++d) {
-    const int f0 = grid_.fn(d, 0), f1 = grid_.fn(d, 1), f2 = grid_.fn(d, 2);
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < f2; ++k)
-      for (int j = 0; j < f1; ++j)
-        for (int i = 0; i < f0; ++i) {
-          const std::size_t P = grid_.face(d, i, j, k);
-          if (!grid_.active_face(d, P)) continue;
-          // Velocity vector at the face: other components averaged over the 4 faces of the two cells.
-          Vec3 v{0, 0, 0};
-          v[d] = u_[d][P];
-          for (int e = 0; e < dim; ++e) {
-            if (e == d) continue;
-            int cl[3] = {i, j, k};
-            cl[d] -= 1;
-            const std::size_t se = grid_.face_stride(e, e);
-            const std::size_t a = grid_.face(e, cl[0], cl[1], cl[2]), b = grid_.face(e, i, j, k);
-            v[e] = 0.25 * (u_[e][a] + u_[e][a + se] + u_[e][b] + u_[e][b + se]);
-          }
-          const Vec3 x = face_centre(d, i, j, k);
-          Vec3 r;
-          for (int e = 0; e < 3; ++e) r[e] = x[e] - ms.axis_point[e];
-          const Vec3 eu = cross(ms.omega_dot, r), co = cross(ms.omega, v);
-          un[d][P] += dt * (-eu[d] - 2 * co[d]);
-        }
-  }
-  u_ = std::move(un);
-}
 
 double SloshSolver::velocity_scale() const {
   double umax = 0;
@@ -249,82 +118,31 @@ double SloshSolver::velocity_scale() const {
   return std::max(s, 1e-6);
 }
 
-void SloshSolver::project(double dt, const MotionState& ms) {
-  const int dim = grid_.dim();
-  std::array<std::vector<double>, 3> t;
-  std::vector<double> rho_c(grid_.cell_count()), phi_c;
-  for (std::size_t q = 0; q < rho_c.size(); ++q) rho_c[q] = cell_density(q);
-  for (int d = 0; d < 3; ++d) t[d].assign(grid_.face_count(d), 0.0);
-  // Surface tension at faces with the same difference as grad p_d (balanced force, surface_tension.h).
-  std::array<std::vector<double>, 3> fst;
-  if (params_.surface_tension > 0)
-    fst = surface_tension_force(grid_, c_, interface_curvature(grid_, c_, params_.prescribed_curvature),
-                                params_.surface_tension);
-  for (int d = 0; d < dim; ++d) {
-    const int f0 = grid_.fn(d, 0), f1 = grid_.fn(d, 1), f2 = grid_.fn(d, 2);
-    const std::size_t cs = grid_.cell_stride(d);
-    const double hd = grid_.h(d), area = grid_.face_area(d);
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < f2; ++k)
-      for (int j = 0; j < f1; ++j)
-        for (int i = 0; i < f0; ++i) {
-          const std::size_t f = grid_.face(d, i, j, k);
-          if (!grid_.active_face(d, f)) continue;
-          const std::size_t hi = grid_.cell(i, j, k), lo = hi - cs;
-          const double rf = rho_face_[d][f];
-          // Balanced-force potential term Phi_f (rho_R - rho_L) / h / rho_f (spec 8.2 item 5).
-          const double phi = body_potential(ms, face_centre(d, i, j, k), phi_ref_);
-          u_[d][f] += dt * phi * (rho_c[hi] - rho_c[lo]) / (hd * rf);
-          if (!fst[d].empty()) u_[d][f] += dt * fst[d][f] / rf;
-          t[d][f] = dt * grid_.aperture(d, f) * area / (rf * hd);
-        }
-  }
-  pressure_.set_conductances(t);
-  std::vector<double> b(grid_.cell_count(), 0.0);
-  const int nx = grid_.n(0), ny = grid_.n(1), nz = grid_.n(2);
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        double div = 0;
-        for (int d = 0; d < dim; ++d) {
-          const std::size_t lo = grid_.face(d, i, j, k), hi = lo + grid_.face_stride(d, d);
-          div += (grid_.aperture(d, hi) * u_[d][hi] - grid_.aperture(d, lo) * u_[d][lo]) * grid_.face_area(d);
-        }
-        b[grid_.cell(i, j, k)] = -div;
-      }
-  double hmin = grid_.h(0);
-  for (int d = 1; d < dim; ++d) hmin = std::min(hmin, grid_.h(d));
-  const double tol = params_.pressure_tolerance * velocity_scale() * grid_.cell_volume() / hmin;
-  const auto st = pressure_.solve(std::move(b), p_, tol, params_.max_pressure_iterations);
-  info_.pressure_iterations = st.iterations;
-  info_.pressure_residual = st.residual;
-  for (int d = 0; d < dim; ++d) {
-    const int f0 = grid_.fn(d, 0), f1 = grid_.fn(d, 1), f2 = grid_.fn(d, 2);
-    const std::size_t cs = grid_.cell_stride(d);
-    const double hd = grid_.h(d);
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < f2; ++k)
-      for (int j = 0; j < f1; ++j)
-        for (int i = 0; i < f0; ++i) {
-          const std::size_t f = grid_.face(d, i, j, k);
-          if (!grid_.active_face(d, f)) continue;
-          const std::size_t hi = grid_.cell(i, j, k), lo = hi - cs;
-          u_[d][f] -= dt / (rho_face_[d][f] * hd) * (p_[hi] - p_[lo]);
-        }
-  }
-}
+namespace {
+
+// Explicit Coriolis force: Omega dt <= kCoriolisLimit. Forward Euler turns a velocity by 2 Omega dt per step
+// and lengthens it by sqrt(1 + (2 Omega dt)^2) (0.4 rad and 7.7 % at the limit, before the viscous and
+// projection damping); the spec's production solver takes the term implicitly so that Omega dt does not
+// limit (docs/reference/sloshing-cfd.md 8.2 item 4), this one keeps it explicit (docs/slosh.md,
+// Limitations). 0.2 is the value chosen with the solver core (issue 5); at 60 rpm it allows 32 ms, looser
+// than the CFL limit of every seed case (docs/slosh_tanks.md, Speed).
+constexpr double kCoriolisLimit = 0.2;
+// The step grows by at most this factor per step, the kind of bound adaptive CFD steppers use (interFoam's
+// setDeltaT.H caps the growth at 1.2 per step; the interFoam runs of docs/reference/openfoam-baseline.md
+// use it): a sudden long step after a slow phase would put the explicit momentum transport and the split
+// VOF sweeps beyond their Courant limits before the faster velocities are seen. 1.25 is the value chosen
+// with the solver core (issue 5).
+constexpr double kDtGrowth = 1.25;
+
+}  // namespace
 
 double SloshSolver::stable_dt() const {
   const int dim = grid_.dim();
   // Split VOF needs the Courant number of each 1D sweep <= 0.5 (Weymouth & Yue 2010): max over directions
   // of max |u_d| dt / h_d <= cfl.
   double rate = 0;
-  for (int d = 0; d < dim; ++d) {
-    double m = 0;
-    for (double v : u_[d]) m = std::max(m, std::abs(v));
-    rate = std::max(rate, m / grid_.h(d));
-  }
+  for (int d = 0; d < dim; ++d)
+    rate = std::max(rate, max_over(u_[d].size(), [&](std::size_t f) { return std::abs(u_[d][f]); }) / grid_.h(d));
   double dt = rate > 0 ? params_.cfl / rate : params_.max_dt;
   const MotionState ms = motion_at(t_);
   double lmax = 0, hmin = grid_.h(0);
@@ -338,49 +156,62 @@ double SloshSolver::stable_dt() const {
   const double b = std::sqrt(dot(ge, ge)) + w * w * lmax + wd * lmax;
   // Body-force limit: a fluid particle starting at rest moves less than cfl h in one step.
   if (b > 0) dt = std::min(dt, std::sqrt(2 * params_.cfl * hmin / b));
-  // Coriolis (explicit): Omega dt <= 0.2.
-  if (w > 0) dt = std::min(dt, 0.2 / w);
+  if (w > 0) dt = std::min(dt, kCoriolisLimit / w);
   // Capillary waves (explicit surface tension): Brackbill et al. 1992.
   dt = std::min(dt, capillary_dt(grid_, params_.liquid.density, params_.gas.density, params_.surface_tension));
   return std::min(dt, params_.max_dt);
 }
 
-bool SloshSolver::step(double max_dt) {
-#ifdef _OPENMP
-  if (params_.threads > 0) omp_set_num_threads(params_.threads);
-#endif
-  double dt = stable_dt();
-  if (info_.dt > 0) dt = std::min(dt, 1.25 * info_.dt);  // smooth growth of the step
+bool SloshSolver::choose_dt(double max_dt, double& dt) {
+  dt = stable_dt();
+  if (info_.dt > 0) dt = std::min(dt, kDtGrowth * info_.dt);
   if (!(dt >= params_.min_dt)) {
     failure_reason_ = "TIME_STEP_UNDERFLOW";
     failure_message_ = "stable time step " + std::to_string(dt) + " s is below min_dt";
     return false;
   }
   dt = std::min(dt, max_dt);  // a short step requested by the caller (sample times, end time) is fine
-  info_ = StepInfo{};
-  info_.dt = dt;
-  const MotionState ms_half = motion_at(t_ + 0.5 * dt), ms_new = motion_at(t_ + dt);
-  update_face_properties();
-  info_.clipped_volume = advect_volume_fraction(grid_, c_, u_, dt, int(step_ % grid_.dim()));
-  advect_momentum(dt);
-  add_body_forces(dt, ms_half);
-  info_.viscous_iterations = solve_viscosity(dt);
-  project(dt, ms_new);
-  t_ += dt;
-  ++step_;
-  double umax = 0;
+  return true;
+}
+
+bool SloshSolver::state_is_finite() {
   bool finite = true;
+  double umax = 0;
   for (int d = 0; d < grid_.dim(); ++d)
     for (double v : u_[d]) {
       if (!std::isfinite(v)) finite = false;
       umax = std::max(umax, std::abs(v));
     }
-  if (!finite || umax > 1e4 * velocity_scale() + 1e6) {
-    failure_reason_ = "SOLVER_DIVERGED";
-    failure_message_ = finite ? "velocity blew up" : "non-finite velocity";
-    return false;
-  }
-  return true;
+  if (finite && umax <= 1e4 * velocity_scale() + 1e6) return true;
+  failure_reason_ = "SOLVER_DIVERGED";
+  failure_message_ = finite ? "velocity blew up" : "non-finite velocity";
+  return false;
+}
+
+// One step, as the list of its stages (docs/slosh.md, Method); each is timed into profile_.
+bool SloshSolver::step(double max_dt) {
+  apply_thread_policy();
+  double dt = 0;
+  bool ok = true;
+  timed_stage(profile_, Stage::kTimeStep, [&] { ok = choose_dt(max_dt, dt); });
+  if (!ok) return false;
+  info_ = StepInfo{};
+  info_.dt = dt;
+  const MotionState ms_half = motion_at(t_ + 0.5 * dt), ms_new = motion_at(t_ + dt);
+  const int sweep_offset = int(step_ % grid_.dim());
+  timed_stage(profile_, Stage::kFaceDensity, [&] { update_face_properties(); });
+  timed_stage(profile_, Stage::kVof,
+              [&] { info_.clipped_volume = advect_volume_fraction(grid_, c_, u_, dt, sweep_offset); });
+  timed_stage(profile_, Stage::kMomentum, [&] { advect_momentum(dt); });
+  timed_stage(profile_, Stage::kRotation, [&] { add_rotation_forces(dt, ms_half); });
+  timed_stage(profile_, Stage::kViscosity, [&] { info_.viscous_iterations = solve_viscosity(dt); });
+  timed_stage(profile_, Stage::kBodyForce, [&] { add_potential_force(dt, ms_new); });
+  timed_stage(profile_, Stage::kCapillary, [&] { add_capillary_force(dt); });
+  timed_stage(profile_, Stage::kPressure, [&] { project(dt); });
+  t_ += dt;
+  ++step_;
+  timed_stage(profile_, Stage::kCheck, [&] { ok = state_is_finite(); });
+  return ok;
 }
 
 MotionState SloshSolver::motion_at(double t) const {

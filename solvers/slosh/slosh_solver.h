@@ -1,24 +1,29 @@
 // SloshSolver: incompressible two-phase (liquid/gas) flow in a moving container, computed in the
-// container frame on a staggered Cartesian grid (issue 5; specs/seed-sloshing-cfd.md 1.2 and 8.2).
+// container frame on a staggered Cartesian grid (issue 5; docs/reference/sloshing-cfd.md 1.2 and 8.2).
 //
-// One step (t -> t + dt), in this order:
-//   1. dt from the advective (CFL), body-force, rotation, capillary and output-time limits;
-//   2. geometric VOF with PLIC (Youngs normals), direction-split with the conservative Weymouth & Yue
-//      (J. Comput. Phys. 229 (2010) 2853) divergence term: volume is conserved to the projection tolerance;
+// One step (t -> t + dt) is a list of named stages (step(); docs/slosh.md, Method), in this order:
+//   1. choose_dt: the advective (CFL), body-force, rotation, capillary and output-time limits;
+//   2. face densities, then geometric VOF with PLIC (Youngs normals), direction-split with the conservative
+//      Weymouth & Yue (J. Comput. Phys. 229 (2010) 2853) divergence term: volume is conserved to the
+//      projection tolerance (vof_advection.cc);
 //   3. mass-momentum consistent advection on the staggered control volumes (Nangia, Patankar & Bhalla,
 //      J. Comput. Phys. 390 (2019) 548): face density and momentum are transported with the same mass flux
-//      and van Leer-limited upwind interpolation, so density ratios ~1000 stay stable;
-//   4. explicit Euler and Coriolis forces (spec 1.2); gravity, a_c and centrifugal forces enter as the
-//      potential Phi (spec 8.2 item 5) through the balanced-force term Phi grad(rho) at faces, with
-//      p = p_d - rho Phi (the sign that makes -grad p - rho grad Phi = -grad p_d + Phi grad rho; the spec's
-//      "p = p_d + rho Phi" has the opposite sign of its own Phi, see docs/slosh.md);
-//   5. implicit viscosity (backward Euler, div(mu grad u) implicit, the transpose part explicit), solved
-//      per component by Jacobi-preconditioned CG;
-//   6. projection: div(dt/rho_f grad p_d) = div(u*) by MG-preconditioned CG (pressure_solver.h); the
-//      surface-tension face force (surface_tension.h) is added to u* with the same difference as grad p_d.
-// Every volume, flux and force is weighted by the cut-cell geometry (cell_open, face apertures).
+//      and van Leer-limited upwind interpolation, so density ratios ~1000 stay stable (momentum.cc);
+//   4. explicit Euler and Coriolis forces (docs/reference/sloshing-cfd.md 1.2);
+//   5. implicit viscosity (backward Euler on div(mu grad u)), per component by Jacobi-preconditioned CG
+//      (viscosity.cc);
+//   6. body force: gravity, a_c and the centrifugal force enter as the potential Phi (spec 8.2 item 5)
+//      through the balanced-force term Phi grad(rho) at faces, with p = p_d - rho Phi (the sign that makes
+//      -grad p - rho grad Phi = -grad p_d + Phi grad rho; the spec's "p = p_d + rho Phi" has the opposite
+//      sign of its own Phi, see docs/slosh.md);
+//   7. the capillary (surface-tension) face force (surface_tension.h), with the same difference as grad p_d;
+//   8. projection: div(dt/rho_f grad p_d) = div(u*) by MG-preconditioned CG (pressure_solver.h,
+//      projection.cc);
+//   9. the finiteness check.
+// Every volume, flux and force is weighted by the cut-cell geometry (cell_open, face apertures). Every grid
+// loop goes through grid_loops.h; profile() has each stage's time.
 //
-// Thread safety: one instance per run; uses OpenMP threads (params.threads) inside a step.
+// Thread safety: one instance per run; uses OpenMP threads inside a step (thread_policy.h decides how many).
 #pragma once
 
 #include <array>
@@ -33,6 +38,8 @@
 #include "solvers/slosh/flow_grid.h"
 #include "solvers/slosh/pressure_solver.h"
 #include "solvers/slosh/slosh_params.h"
+#include "solvers/slosh/stage_profile.h"
+#include "solvers/slosh/thread_policy.h"
 
 namespace fsdyn::slosh {
 
@@ -86,6 +93,10 @@ class SloshSolver {
   double time() const { return t_; }
   int64_t steps() const { return step_; }
   const StepInfo& last_step() const { return info_; }
+  // Wall and CPU time per stage of step(), cumulative since construction.
+  const StageProfile& profile() const { return profile_; }
+  // OpenMP threads of the last step (thread_policy.h).
+  int threads_in_use() const { return governor_.threads(); }
   const FlowGrid& grid() const { return grid_; }
   const SloshParams& params() const { return params_; }
 
@@ -113,11 +124,19 @@ class SloshSolver {
 
  private:
   void initialise_fill();
+  // The stages of step(), in their order.
+  bool choose_dt(double max_dt, double& dt);
   void update_face_properties();
   void advect_momentum(double dt);
-  void add_body_forces(double dt, const MotionState& ms);
+  void momentum_fluxes(int d, int e, const std::vector<double>& rho, std::vector<double>& mflux,
+                       std::vector<double>& pflux) const;
+  void add_rotation_forces(double dt, const MotionState& ms);
   int solve_viscosity(double dt);
-  void project(double dt, const MotionState& ms);
+  void add_potential_force(double dt, const MotionState& ms);
+  void add_capillary_force(double dt);
+  void project(double dt);
+  bool state_is_finite();
+  void apply_thread_policy() { governor_.apply(); }
   Vec3 face_centre(int d, int i, int j, int k) const;
   double cell_density(std::size_t c) const { return c_[c] * params_.liquid.density + (1 - c_[c]) * params_.gas.density; }
   double cell_viscosity(std::size_t c) const { return c_[c] * params_.liquid.viscosity + (1 - c_[c]) * params_.gas.viscosity; }
@@ -140,12 +159,15 @@ class SloshSolver {
   std::array<std::vector<double>, 3> u_;   // face velocities relative to the container
   std::vector<double> p_;                  // p_d at cell centres
   std::array<std::vector<double>, 3> rho_face_;  // face densities of the current step
-  std::vector<double> c_start_;            // c at the start of the step (Weymouth-Yue indicator)
+  std::array<std::vector<double>, 3> conductance_;  // pressure conductances of the current step
+  std::vector<double> work_cells_;         // a cell work array (cell densities of the body-force stage)
 
   double t_ = 0;
   int64_t step_ = 0;
   double volume0_ = 0;
   StepInfo info_;
+  StageProfile profile_;
+  ThreadGovernor governor_;
   std::string failure_reason_, failure_message_;
 };
 
