@@ -100,13 +100,14 @@ Run run_fsdyn(int n, int threads, double sigma, double cfl, double t_end, double
   r.front.emplace_back(0, front(s, kA));
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
-  long pit = 0;
+  long pit = 0, vit = 0;
   while (s.time() < t_end - 1e-12) {
     if (!s.step(t_end - s.time())) {
       std::printf("fsdyn run failed: %s\n", s.failure_message().c_str());
       return r;
     }
     pit += s.last_step().pressure_iterations;
+    vit += s.last_step().viscous_iterations;
     r.front.emplace_back(s.time() * ts, front(s, kA));
   }
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -116,9 +117,9 @@ Run run_fsdyn(int n, int threads, double sigma, double cfl, double t_end, double
   print_profile(s.profile());
   std::printf(
       "fsdyn %dx%d sigma %.3g cfl %.2g threads %d: %ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step "
-      "(wall), %.3f (cpu), %.1f MG-PCG its/step, volume error %.2e\n",
+      "(wall), %.3f (cpu), %.1f MG-PCG its/step, %.1f viscous CG its/step, volume error %.2e\n",
       n, n, sigma, cfl, threads, r.steps, r.wall, r.cpu, r.wall * 1e6 / (double(r.steps) * n * n),
-      r.cpu * 1e6 / (double(r.steps) * n * n), double(pit) / r.steps, s.diagnostics().volume_error);
+      r.cpu * 1e6 / (double(r.steps) * n * n), double(pit) / r.steps, double(vit) / r.steps, s.diagnostics().volume_error);
   return r;
 }
 

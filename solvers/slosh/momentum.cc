@@ -81,12 +81,13 @@ void SloshSolver::momentum_fluxes(int d, int e, const std::vector<double>& rho, 
 
 void SloshSolver::advect_momentum(double dt) {
   const int dim = grid_.dim();
-  std::array<std::vector<double>, 3> u_new;
+  // Work arrays kept between steps; every entry is written before it is read.
+  auto& [rho, mom, mflux, pflux] = momentum_work_;
   for (int d = 0; d < dim; ++d) {
     const std::size_t nf = grid_.face_count(d);
     // The fluxes of all directions are taken from the densities at the start of the step (unsplit).
-    const std::vector<double> rho = rho_face_[d];
-    std::vector<double> mom(nf), mflux(nf), pflux(nf);
+    rho = rho_face_[d];
+    for (auto* v : {&mom, &mflux, &pflux}) v->resize(nf);
     for_each_index(nf, [&](std::size_t f) { mom[f] = rho_face_[d][f] * u_[d][f]; });
     for (int e = 0; e < dim; ++e) {
       const std::size_t se = grid_.face_stride(d, e);
@@ -101,12 +102,14 @@ void SloshSolver::advect_momentum(double dt) {
         mom[P] -= w * p_out;
       });
     }
-    u_new[d].resize(nf);
+    // The new velocities of this component; the other components' fluxes above used the old ones, so the
+    // new u_d is only stored once every component is done.
+    u_new_[d].resize(nf);
     for_each_index(nf, [&](std::size_t f) {
-      u_new[d][f] = grid_.active_face(d, f) && rho_face_[d][f] > 0 ? mom[f] / rho_face_[d][f] : 0.0;
+      u_new_[d][f] = grid_.active_face(d, f) && rho_face_[d][f] > 0 ? mom[f] / rho_face_[d][f] : 0.0;
     });
   }
-  for (int d = 0; d < dim; ++d) u_[d] = std::move(u_new[d]);
+  for (int d = 0; d < dim; ++d) u_[d].swap(u_new_[d]);
 }
 
 void SloshSolver::add_rotation_forces(double dt, const MotionState& ms) {

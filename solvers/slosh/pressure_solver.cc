@@ -172,30 +172,31 @@ void PressureSolver::vcycle(int li) {
   Level& c = levels_[li + 1];
   const int nx = l.n[0], ny = l.n[1], nz = l.n[2];
   const int rx = c.n[0] != nx ? 2 : 1, ry = c.n[1] != ny ? 2 : 1, rz = c.n[2] != nz ? 2 : 1;
-  // Restriction: each coarse cell sums the residuals of its aggregate (in fine-cell order).
+  // Restriction: each coarse cell sums the residuals of its aggregate (in fine-cell order). The aggregate
+  // widths are 1 or 2, so fine index / width is a shift.
+  const int sx = rx - 1, sy = ry - 1, sz = rz - 1;
+  const double *lb = l.b.data(), *lr = l.r.data();
   for_each_point(c.n[0], c.n[1], c.n[2], [&](int I, int J, int K, std::size_t cc) {
     double sum = 0;
-    for (int k = rz * K; k < std::min(rz * K + rz, nz); ++k)
-      for (int j = ry * J; j < std::min(ry * J + ry, ny); ++j)
-        for (int i = rx * I; i < std::min(rx * I + rx, nx); ++i) {
-          const std::size_t f = i + std::size_t(nx) * (j + std::size_t(ny) * k);
-          sum += l.b[f] - l.r[f];
-        }
+    const int i0 = I << sx, i1 = std::min(i0 + rx, nx), j1 = std::min((J << sy) + ry, ny),
+              k1 = std::min((K << sz) + rz, nz);
+    for (int k = K << sz; k < k1; ++k)
+      for (int j = J << sy; j < j1; ++j) {
+        const std::size_t row = std::size_t(nx) * (j + std::size_t(ny) * k);
+        for (int i = i0; i < i1; ++i) sum += lb[row + i] - lr[row + i];
+      }
     c.b[cc] = sum;
   });
   vcycle(li + 1);
+  // Prolongation: piecewise constant over the aggregate.
   const double* xc = c.x.data();
   double* x = l.x.data();
-  for_each_point(nx, ny, nz, [&](int i, int j, int k, std::size_t f) {
-    x[f] += xc[i / rx + std::size_t(c.n[0]) * (j / ry + std::size_t(c.n[1]) * (k / rz))];
+  for_each_row(ny, nz, l.cells(), [&](int j, int k) {
+    const std::size_t row = std::size_t(nx) * (j + std::size_t(ny) * k);
+    const double* xr = xc + std::size_t(c.n[0]) * ((j >> sy) + std::size_t(c.n[1]) * (k >> sz));
+    for (int i = 0; i < nx; ++i) x[row + i] += xr[i >> sx];
   });
   smooth(li, 1, kSweeps);
-}
-
-void PressureSolver::precondition(const std::vector<double>& r, std::vector<double>& z) {
-  std::copy(r.begin(), r.end(), levels_[0].b.begin());
-  vcycle(0);
-  std::copy(levels_[0].x.data(), levels_[0].x.data() + levels_[0].cells(), z.begin());
 }
 
 PressureSolveStats PressureSolver::solve(std::vector<double> b, std::vector<double>& p, double abs_tol,
@@ -209,11 +210,11 @@ PressureSolveStats PressureSolver::solve(std::vector<double> b, std::vector<doub
   const double mean = active ? sum / double(active) : 0.0;
   for_each_index(n, [&](std::size_t c) { b[c] = f.diag[c] > 0 ? b[c] - mean : 0.0; });
 
-  r_.resize(n);
-  z_.resize(n);
+  // The CG residual r is the fine level's right side and the preconditioned residual z its V-cycle
+  // correction, so the V-cycle reads and writes them in place.
+  double* r = levels_[0].b.data();
+  double* z = levels_[0].x.data();
   ap_.resize(n);
-  std::vector<double>& r = r_;
-  std::vector<double>& z = z_;
   std::vector<double>& ap = ap_;
   if (q_.storage.size() != n + 2 * f.guard()) q_.assign(n, f.guard());
   double* q = q_.data();
@@ -226,8 +227,8 @@ PressureSolveStats PressureSolver::solve(std::vector<double> b, std::vector<doub
   PressureSolveStats st;
   st.residual = rmax;
   if (rmax <= abs_tol) { st.converged = true; return st; }
-  precondition(r, z);
-  std::copy(z.begin(), z.end(), q);
+  vcycle(0);
+  std::copy(z, z + n, q);
   double rz = sum_over(n, [&](std::size_t c) { return r[c] * z[c]; });
   for (int it = 1; it <= max_iter; ++it) {
     apply_level(0, q, ap.data());
@@ -243,7 +244,7 @@ PressureSolveStats PressureSolver::solve(std::vector<double> b, std::vector<doub
     st.residual = rmax;
     if (!std::isfinite(rmax)) break;
     if (rmax <= abs_tol) { st.converged = true; break; }
-    precondition(r, z);
+    vcycle(0);
     const double rz_new = sum_over(n, [&](std::size_t c) { return r[c] * z[c]; });
     const double beta = rz_new / rz;
     rz = rz_new;

@@ -80,13 +80,12 @@ class PressureSolver {
   template <bool kThreeD>
   void smooth_colour(Level& l, int colour);
   void vcycle(int l);
-  void precondition(const std::vector<double>& r, std::vector<double>& z);
 
   int dim_;
   std::vector<Level> levels_;
   // CG work arrays, kept between solves: allocating and zeroing four cell arrays per step cost ~5 % of a
   // tank step (perf, 12 cells per radius).
-  std::vector<double> r_, z_, ap_;
+  std::vector<double> ap_;
   Padded q_;  // the search direction (and the initial guess at the start), read by apply_level
 };
 

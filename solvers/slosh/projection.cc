@@ -20,7 +20,9 @@ void SloshSolver::add_potential_force(double dt, const MotionState& ms) {
     for_each_face(grid_, d, [&](int i, int j, int k, std::size_t f) {
       if (!grid_.active_face(d, f)) return;
       const std::size_t hi = grid_.cell(i, j, k), lo = hi - cs;
-      // Phi_f (rho_R - rho_L) / h / rho_f (docs/reference/sloshing-cfd.md 8.2 item 5).
+      // Phi_f (rho_R - rho_L) / h / rho_f (docs/reference/sloshing-cfd.md 8.2 item 5): zero away from the
+      // interface, where most faces are (and Phi costs a cross product).
+      if (rho_c[hi] == rho_c[lo]) return;
       const double phi = body_potential(ms, face_centre(d, i, j, k), phi_ref_);
       u_[d][f] += dt * phi * (rho_c[hi] - rho_c[lo]) / (hd * rho_face_[d][f]);
     });
@@ -40,11 +42,14 @@ void SloshSolver::add_capillary_force(double dt) {
 void SloshSolver::project(double dt) {
   const int dim = grid_.dim();
   // Conductances T_f = dt a_f A_f / (rho_f h) (pressure_solver.h).
-  for (int d = 0; d < 3; ++d) conductance_[d].assign(grid_.face_count(d), 0.0);
+  // Every entry is written (zero where no velocity is solved), so the arrays are not cleared per step.
+  for (int d = 0; d < 3; ++d)
+    if (conductance_[d].size() != grid_.face_count(d)) conductance_[d].assign(grid_.face_count(d), 0.0);
   for (int d = 0; d < dim; ++d) {
     const double hd = grid_.h(d), area = grid_.face_area(d);
     for_each_index(grid_.face_count(d), [&](std::size_t f) {
-      if (grid_.active_face(d, f)) conductance_[d][f] = dt * grid_.aperture(d, f) * area / (rho_face_[d][f] * hd);
+      conductance_[d][f] =
+          grid_.active_face(d, f) ? dt * grid_.aperture(d, f) * area / (rho_face_[d][f] * hd) : 0.0;
     });
   }
   pressure_.set_conductances(conductance_);

@@ -132,6 +132,16 @@ class SloshSolver {
                        std::vector<double>& pflux) const;
   void add_rotation_forces(double dt, const MotionState& ms);
   int solve_viscosity(double dt);
+  // The implicit viscous system of one velocity component (viscosity.cc), kept between steps.
+  struct ViscousSystem {
+    std::array<std::vector<double>, 3> gup;   // conductance mu A / h of the upper e-face of each control volume
+    std::array<std::vector<double>, 3> link;  // gup where both control volumes carry unknowns
+    std::vector<double> diag, rhs;
+  };
+  void viscous_conductances(int d, const std::vector<double>& mu, ViscousSystem& s) const;
+  void viscous_diagonal(int d, double dt, const std::vector<double>& mu, ViscousSystem& s) const;
+  void apply_viscous(int d, const ViscousSystem& s, const std::vector<double>& x, std::vector<double>& y) const;
+  int solve_viscous_component(int d, const ViscousSystem& s, std::vector<double>& x);
   void add_potential_force(double dt, const MotionState& ms);
   void add_capillary_force(double dt);
   void project(double dt);
@@ -160,7 +170,11 @@ class SloshSolver {
   std::vector<double> p_;                  // p_d at cell centres
   std::array<std::vector<double>, 3> rho_face_;  // face densities of the current step
   std::array<std::vector<double>, 3> conductance_;  // pressure conductances of the current step
-  std::vector<double> work_cells_;         // a cell work array (cell densities of the body-force stage)
+  std::vector<double> work_cells_;         // a cell work array (cell densities or viscosities of a stage)
+  ViscousSystem viscous_;
+  std::array<std::vector<double>, 4> momentum_work_;  // face density, momentum, mass and momentum fluxes
+  std::array<std::vector<double>, 3> u_new_;          // advected velocities before they replace u_
+  std::array<std::vector<double>, 4> viscous_work_;  // CG vectors of the viscous solve
 
   double t_ = 0;
   int64_t step_ = 0;

@@ -24,6 +24,13 @@ inline const char* stage_name(Stage s) {
   return kNames[static_cast<int>(s)];
 }
 
+// Identifier form of the names, for summaries and channels ("pressure", "vof", ...).
+inline const char* stage_key(Stage s) {
+  static constexpr const char* kKeys[kStageCount] = {"time_step", "face_density", "vof", "momentum", "rotation",
+                                                     "viscosity", "body_force", "capillary", "pressure", "check"};
+  return kKeys[static_cast<int>(s)];
+}
+
 struct StageProfile {
   std::array<double, kStageCount> wall_seconds{};
   std::array<double, kStageCount> cpu_seconds{};

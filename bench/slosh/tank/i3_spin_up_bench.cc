@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "solvers/common/memory_context.h"
+#include "solvers/slosh/stage_profile.h"
 #include "solvers/slosh/tank/tank_run.h"
 
 namespace {
@@ -43,8 +44,22 @@ bool run_one(int cells, double end, int threads) {
   const double steps = ctx.summary("steps").number, n = ctx.summary("cells").number;
   std::printf("I3 60 rpm orbital spin-up, %d cells per radius (%.0f cells), %.2f s physical, %d thread(s): %s\n",
               cells, n, end, threads, out.reason.empty() ? "completed" : out.reason.c_str());
-  std::printf("  wall %.1f s, CPU %.1f s; %.0f steps, mean dt %.2f ms, %.2f us CPU per cell-step\n", wall, cpu,
-              steps, 1e3 * end / steps, 1e6 * cpu / (steps * n));
+  const double open = ctx.summary("open_cells").number;
+  std::printf("  wall %.1f s, CPU %.1f s; %.0f steps, mean dt %.2f ms, %.0f open cells (%.0f %%)\n", wall, cpu, steps,
+              1e3 * end / steps, open, 100 * open / n);
+  // Issue 17 item 3: <= 1 us CPU per cell-step on one core, counting only the open cells.
+  std::printf("  us CPU per cell-step: %.3f counting all cells, %.3f counting open cells (goal <= 1: ratio %.2f)\n",
+              1e6 * cpu / (steps * n), 1e6 * cpu / (steps * open), 1e6 * cpu / (steps * open) / 1.0);
+  std::printf("  CPU per stage:");
+  double staged = 0;
+  for (int i = 0; i < fsdyn::slosh::kStageCount; ++i)
+    staged += ctx.summary(std::string("stage_cpu.") + fsdyn::slosh::stage_key(fsdyn::slosh::Stage(i))).number;
+  for (int i = 0; i < fsdyn::slosh::kStageCount; ++i) {
+    const auto st = fsdyn::slosh::Stage(i);
+    const double v = ctx.summary(std::string("stage_cpu.") + fsdyn::slosh::stage_key(st)).number;
+    if (v > 0.0005 * staged) std::printf(" %s %.2f s (%.0f %%);", fsdyn::slosh::stage_name(st), v, 100 * v / staged);
+  }
+  std::printf(" set-up, sensors and samples %.2f s\n", cpu - staged);
   std::printf("  target %.0f s: wall/target %.2f, CPU/target %.2f\n", target, wall / target, cpu / target);
   std::printf("  seed: DECstation 5000/200 ~23 CPU h = %.0f s (%.0fx our CPU); Cray Y-MP ~200 CPU min = %.0f s (%.0fx)\n",
               23 * 3600.0, 23 * 3600.0 / cpu, 200 * 60.0, 200 * 60.0 / cpu);

@@ -1,5 +1,6 @@
 #include "solvers/slosh/tank/tank_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -32,7 +33,7 @@ SloshParams make_tank_params(const TankRunSpec& s) {
   p.motion = spin_up_motion(s.spin_up, s.end_time);
   p.end_time = s.end_time;
   p.cfl = s.cfl;
-  p.threads = s.threads > 0 ? s.threads : 1;
+  p.threads = std::max(s.threads, 0);  // 0: automatic (thread_policy.h)
   p.sample_interval = s.sample_interval;
   return p;
 }
@@ -115,6 +116,13 @@ SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   ctx.set_summary({"steps", double(solver.steps()), "", "1"});
   ctx.set_summary({"cells", double(params.box.cell_count()), "", "1"});
+  // Cells with open volume (the others lie outside the tank), the threads of the last step, and where the
+  // CPU time went, per stage of the step (stage_profile.h).
+  ctx.set_summary({"open_cells", double(std::count_if(geo.cell_open.begin(), geo.cell_open.end(),
+                                                      [](double o) { return o > 0; })), "", "1"});
+  ctx.set_summary({"threads", double(solver.threads_in_use()), "", "1"});
+  for (int i = 0; i < kStageCount; ++i)
+    ctx.set_summary({std::string("stage_cpu.") + stage_key(Stage(i)), solver.profile().cpu_seconds[i], "", "s"});
   ctx.set_summary({"wall_time", wall, "", "s"});
   ctx.set_summary({"max_volume_error", max_volume_error, "", "1"});
   for (std::size_t i = 0; i < s.sensors.size(); ++i) {
