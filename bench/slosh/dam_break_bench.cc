@@ -84,30 +84,42 @@ struct Run {
   bool ok = false;
 };
 
+// Per-stage split of the run's CPU time (StageProfile).
+void print_profile(const StageProfile& p) {
+  const double total = p.total_cpu();
+  std::printf("  CPU per stage:");
+  for (int i = 0; i < kStageCount; ++i)
+    if (p.cpu_seconds[i] > 0.0005 * total)
+      std::printf(" %s %.2f s (%.0f %%);", stage_name(Stage(i)), p.cpu_seconds[i], 100 * p.cpu_seconds[i] / total);
+  std::printf("\n");
+}
+
 Run run_fsdyn(int n, int threads, double sigma, double cfl, double t_end, double ts) {
   SloshSolver s(dam(n, threads, sigma, cfl));
   Run r;
   r.front.emplace_back(0, front(s, kA));
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
-  long pit = 0;
+  long pit = 0, vit = 0;
   while (s.time() < t_end - 1e-12) {
     if (!s.step(t_end - s.time())) {
       std::printf("fsdyn run failed: %s\n", s.failure_message().c_str());
       return r;
     }
     pit += s.last_step().pressure_iterations;
+    vit += s.last_step().viscous_iterations;
     r.front.emplace_back(s.time() * ts, front(s, kA));
   }
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   r.steps = long(s.steps());
   r.ok = true;
+  print_profile(s.profile());
   std::printf(
       "fsdyn %dx%d sigma %.3g cfl %.2g threads %d: %ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step "
-      "(wall), %.3f (cpu), %.1f MG-PCG its/step, volume error %.2e\n",
+      "(wall), %.3f (cpu), %.1f MG-PCG its/step, %.1f viscous CG its/step, volume error %.2e\n",
       n, n, sigma, cfl, threads, r.steps, r.wall, r.cpu, r.wall * 1e6 / (double(r.steps) * n * n),
-      r.cpu * 1e6 / (double(r.steps) * n * n), double(pit) / r.steps, s.diagnostics().volume_error);
+      r.cpu * 1e6 / (double(r.steps) * n * n), double(pit) / r.steps, double(vit) / r.steps, s.diagnostics().volume_error);
   return r;
 }
 
@@ -168,12 +180,8 @@ void print_fronts(const char* what, const History& a, const History& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // OpenMP threads that wait at a barrier spin by default; on a shared machine that turns 2 threads into a
-  // 100x slow-down. The runtime reads OMP_WAIT_POLICY only at start-up, so re-execute with it set.
-  if (!std::getenv("OMP_WAIT_POLICY")) {
-    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
-    execv("/proc/self/exe", argv);
-  }
+  // The wait policy of the OpenMP threads (passive unless the environment says otherwise) is the solver
+  // library's own choice (solvers/slosh/thread_policy.h).
   int n = 160;
   double sigma = 0.07, cfl = 0.4, maxco = 1;
   std::string interfoam = "run";
