@@ -13,3 +13,9 @@ fsdyn_couple_test(couple_unit_test unit slosh_liquid_test.cc)
 fsdyn_couple_test(couple_validation_test validation coupled_liquid_validation_test.cc)
 fsdyn_couple_test(couple_long_test long coupled_spinup_test.cc)
 target_compile_definitions(couple_long_test PRIVATE FSDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/flex")
+
+# The rigid rig with CFD tanks (docs/rig_cfd.md).
+fsdyn_couple_test(rig_cfd_unit_test unit rig_cfd_test.cc)
+target_include_directories(rig_cfd_unit_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_executable(rig_cfd_explore rig_cfd_explore.cc)
+target_link_libraries(rig_cfd_explore PRIVATE fsdyn_couple)
