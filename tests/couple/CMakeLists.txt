@@ -17,5 +17,7 @@ target_compile_definitions(couple_long_test PRIVATE FSDYN_EXAMPLES_DIR="${PROJEC
 # The rigid rig with CFD tanks (docs/rig_cfd.md).
 fsdyn_couple_test(rig_cfd_unit_test unit rig_cfd_test.cc)
 target_include_directories(rig_cfd_unit_test PRIVATE ${PROJECT_SOURCE_DIR})
+fsdyn_couple_test(rig_cfd_validation_test validation rig_cfd_validation_test.cc)
+target_include_directories(rig_cfd_validation_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(rig_cfd_explore rig_cfd_explore.cc)
 target_link_libraries(rig_cfd_explore PRIVATE fsdyn_couple)
