@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "jobs/kinds.h"
+#include "jobs/rig/cfd_liquid_convert.h"
 #include "jobs/rig/spec_convert.h"
 #include "solvers/rig/equilibrium.h"
 #include "solvers/rig/simulate.h"
@@ -97,10 +98,12 @@ JobKind rig_job_kind() {
   k.spec_case = fsdyn::v1::RunSpec::kRig;
   k.validate = [](const fsdyn::v1::RunSpec& spec, FieldViolations& out) {
     FieldViolations v = out.scoped("rig");
+    if (spec.rig().has_cfd_liquid()) return rig_spec::validate_cfd(spec.rig(), v);  // docs/rig_cfd.md
     fsdyn::rig::RigParams p;
     rig_spec::to_params(spec.rig(), v, &p);
   };
   k.estimate = [](const fsdyn::v1::RunSpec& spec) {
+    if (spec.rig().has_cfd_liquid()) return rig_spec::estimate_cfd(spec.rig());
     FieldViolations v;
     fsdyn::rig::RigParams p;
     rig_spec::to_params(spec.rig(), v, &p);
@@ -117,6 +120,7 @@ JobKind rig_job_kind() {
     return e;
   };
   k.run = [](const fsdyn::v1::RunSpec& spec, SolverContext& ctx) {
+    if (spec.rig().has_cfd_liquid()) return rig_spec::run_cfd(spec.rig(), ctx);
     FieldViolations v;
     fsdyn::rig::RigParams p;
     rig_spec::to_params(spec.rig(), v, &p);
