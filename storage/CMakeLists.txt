@@ -1,5 +1,5 @@
 # fsdyn_storage: the SQLite and PostgreSQL stores (store.h). Links SQLite, libpq and Threads only: no gRPC, no
-# protobuf (DESIGN.md "Layers": storage never includes gRPC).
+# protobuf (docs/design.md "Layers": storage never includes gRPC).
 find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)

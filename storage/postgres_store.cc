@@ -361,7 +361,7 @@ Status PgStore::request_cancel(const std::string& id, RunRecord* after) {
         break;
       case RunState::kCancelling:
       case RunState::kCancelled:
-        break;  // idempotent (service-conventions.md 2.3)
+        break;  // idempotent (docs/reference/service-conventions.md 2.3)
       case RunState::kSucceeded:
       case RunState::kFailed:
         return wrong_state(id, state, "a finished run cannot be cancelled");

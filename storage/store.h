@@ -1,5 +1,5 @@
 // Store is fsdyn's persistent state: runs (spec, state, queue position, progress, outcome), their channels and
-// their time histories, in one SQLite database (docs/design.md "Storage"; service-conventions.md section 3), or
+// their time histories, in one SQLite database (docs/design.md "Storage"; docs/reference/service-conventions.md section 3), or
 // in PostgreSQL, which several fsdynd front-ends share (Store::open_url; docs/storage.md "PostgreSQL").
 //
 // Writes go through one writer thread in short batched transactions (WAL, synchronous=NORMAL, prepared
