@@ -29,3 +29,13 @@ fsdyn_unity_build(fsdyn_server_core)
 add_executable(fsdynd main.cc)
 target_link_libraries(fsdynd PRIVATE fsdyn_server_core CLI11::CLI11)
 install(TARGETS fsdynd RUNTIME DESTINATION bin)
+
+# Batch execution on Slurm (fsdynd --executor slurm, docs/operations.md "Cluster"): the executor, the pure
+# sbatch/squeue/sacct handling, and the worker that runs one run (or one sweep point) on a node. Kept out of
+# the unity batches: each file keeps its own small helpers.
+set(FSDYN_SLURM_SOURCES slurm_executor.cc slurm_sbatch.cc slurm_status.cc subprocess.cc batch_worker.cc)
+target_sources(fsdyn_server_core PRIVATE ${FSDYN_SLURM_SOURCES})
+set_source_files_properties(${FSDYN_SLURM_SOURCES} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+add_executable(fsdyn-worker worker_main.cc)
+target_link_libraries(fsdyn-worker PRIVATE fsdyn_server_core CLI11::CLI11)
+install(TARGETS fsdyn-worker RUNTIME DESTINATION bin)

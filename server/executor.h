@@ -1,3 +1,7 @@
+// Executor is what the service asks of whatever executes its queued runs (docs/design.md "Execution"):
+// LocalExecutor below (threads in this process) or SlurmExecutor (server/slurm_executor.h: batch jobs on a
+// cluster, --executor slurm). Thread-safe.
+//
 // LocalExecutor runs queued runs on a pool of worker threads inside the server process (docs/design.md
 // "Execution"). Each worker claims the highest-priority oldest QUEUED run from the store, runs its JobKind
 // into a RunContext and records the outcome: SUCCEEDED, FAILED (with the solver's reason, step and time) or
@@ -32,22 +36,36 @@ struct ExecutorOptions {
   int64_t max_running_per_user = 0;
 };
 
-class LocalExecutor {
+class Executor {
+ public:
+  virtual ~Executor() = default;
+  virtual void start() = 0;
+  // A run was queued: take it up soon.
+  virtual void wake() = 0;
+  // The store already records the cancel request; stops the run's execution. False if nothing ran it here.
+  virtual bool cancel(const std::string& run_id) = 0;
+  virtual void shutdown() = 0;
+  virtual int running_count() const = 0;
+  virtual int worker_count() const = 0;
+  // <artifact_root>/<run id>: where the run's solver writes its field files; "" when artifacts are off.
+  virtual std::string artifact_dir(const std::string& run_id) const = 0;
+};
+
+class LocalExecutor final : public Executor {
  public:
   LocalExecutor(storage::Store& store, ExecutorOptions options);
-  ~LocalExecutor();
+  ~LocalExecutor() override;
 
-  void start();
+  void start() override;
   // A run was queued: wake an idle worker.
-  void wake();
+  void wake() override;
   // Asks a running run to stop as cancelled; false if it is not running here.
-  bool cancel(const std::string& run_id);
+  bool cancel(const std::string& run_id) override;
   // Stops claiming, asks running solvers to stop, waits for the workers, requeues interrupted runs.
-  void shutdown();
-  int running_count() const;
-  int worker_count() const { return options_.workers; }
-  // <artifact_root>/<run id>: where the run's solver writes its field files; "" when artifacts are off.
-  std::string artifact_dir(const std::string& run_id) const {
+  void shutdown() override;
+  int running_count() const override;
+  int worker_count() const override { return options_.workers; }
+  std::string artifact_dir(const std::string& run_id) const override {
     return options_.artifact_root.empty() ? std::string() : options_.artifact_root + "/" + run_id;
   }
 

@@ -97,7 +97,7 @@ std::unique_ptr<httplib::Server> make_server(const HttpOptions& o) {
 }
 }  // namespace
 
-HttpGateway::HttpGateway(RunService& service, const LocalExecutor& executor, HttpOptions options)
+HttpGateway::HttpGateway(RunService& service, const Executor& executor, HttpOptions options)
     : service_(service), executor_(executor), options_(std::move(options)), server_(make_server(options_)) {
   install_routes();
 }

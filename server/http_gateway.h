@@ -35,7 +35,7 @@ struct HttpOptions {
 
 class HttpGateway {
  public:
-  HttpGateway(RunService& service, const LocalExecutor& executor, HttpOptions options);
+  HttpGateway(RunService& service, const Executor& executor, HttpOptions options);
   ~HttpGateway();
 
   // False (with *error) when the TLS files cannot be loaded; check before bind().
@@ -51,7 +51,7 @@ class HttpGateway {
   void install_routes();
 
   RunService& service_;
-  const LocalExecutor& executor_;
+  const Executor& executor_;
   HttpOptions options_;
   std::unique_ptr<httplib::Server> server_;
   std::thread thread_;

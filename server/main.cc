@@ -44,6 +44,15 @@ int main(int argc, char** argv) {
   app.add_option("--max-steps", cfg.limits.max_steps, "Time steps of one run")->capture_default_str();
   app.add_option("--max-samples", cfg.limits.max_samples, "Stored samples of one run")->capture_default_str();
   app.add_option("--max-memory", cfg.limits.max_memory_bytes, "Estimated memory of one run, bytes")->capture_default_str();
+  app.add_option("--executor", cfg.executor, "Where runs execute: local (worker threads) or slurm (batch jobs; docs/operations.md)")->capture_default_str()->check(CLI::IsMember({"local", "slurm"}));
+  app.add_option("--partition", cfg.slurm.partition, "--executor slurm: sbatch --partition (default: the cluster's)");
+  app.add_option("--account", cfg.slurm.account, "--executor slurm: sbatch --account");
+  double poll_interval = 2;
+  app.add_option("--poll-interval", poll_interval, "--executor slurm: seconds between job state queries")->capture_default_str()->check(CLI::Range(0.05, 3600.0));
+  app.add_option("--slurm-worker", cfg.slurm.worker, "--executor slurm: fsdyn-worker path on the nodes (default: next to fsdynd)");
+  app.add_option("--slurm-log-dir", cfg.slurm.log_dir, "--executor slurm: folder of the jobs' output files (default: next to the database)");
+  app.add_option("--slurm-max-array-size", cfg.slurm.max_array_size, "--executor slurm: tasks per job array (default: the cluster's MaxArraySize)")->check(CLI::NonNegativeNumber);
+  app.add_option("--slurm-max-attempts", cfg.slurm.max_attempts, "--executor slurm: attempts of a run before it fails TOO_MANY_ATTEMPTS")->capture_default_str()->check(CLI::Range(1, 100));
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "debug, info, warn or error")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -56,6 +65,7 @@ int main(int argc, char** argv) {
   set_log_level(level);
   cfg.default_wall_time = std::chrono::milliseconds(static_cast<int64_t>(default_wall * 1000));
   cfg.limits.max_wall_time = std::chrono::milliseconds(static_cast<int64_t>(max_wall * 1000));
+  cfg.slurm.poll_interval = std::chrono::milliseconds(static_cast<int64_t>(poll_interval * 1000));
 
   // Result streams and history reads allocate large sample buffers batch after batch; keep freed memory in
   // the process instead of trimming it back to the kernel each time (docs/storage.md, read figures).

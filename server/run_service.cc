@@ -80,7 +80,7 @@ ApiResult<fsdyn::v1::Run> load_run(storage::Store& store, const std::string& nam
 
 std::string run_id_of(const std::string& name) { return name.rfind("runs/", 0) == 0 ? name.substr(5) : name; }
 
-RunService::RunService(storage::Store& store, LocalExecutor& executor, ServerLimits limits, bool require_caller)
+RunService::RunService(storage::Store& store, Executor& executor, ServerLimits limits, bool require_caller)
     : scoped_(store, require_caller), store_(scoped_), executor_(executor), limits_(limits), require_caller_(require_caller) {}
 
 // A held slot of one client's streams; gives it back on destruction.

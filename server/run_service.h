@@ -48,7 +48,7 @@ class RunService {
  public:
   // require_caller: authentication is on, so every call must carry a caller (server/caller.h); runs are
   // then scoped to their owner (OwnerScopedStore). Without it a call with no caller acts as the local admin.
-  RunService(storage::Store& store, LocalExecutor& executor, ServerLimits limits, bool require_caller = false);
+  RunService(storage::Store& store, Executor& executor, ServerLimits limits, bool require_caller = false);
 
   ApiResult<fsdyn::v1::Run> create_run(const fsdyn::v1::CreateRunRequest& request);
   ApiResult<fsdyn::v1::Run> get_run(const fsdyn::v1::GetRunRequest& request);
@@ -103,7 +103,7 @@ class RunService {
   // Every read and write of runs goes through scoped_ (store_ refers to it): another user's run is absent.
   OwnerScopedStore scoped_;
   storage::Store& store_;
-  LocalExecutor& executor_;
+  Executor& executor_;
   ServerLimits limits_;
   std::atomic<bool> draining_{false};
   Counters counters_;

@@ -104,7 +104,17 @@ bool ServerApp::start(std::string* error) {
   eo.artifact_root = config_.artifact_dir.empty()
                          ? (std::filesystem::path(config_.db_path).parent_path() / "fsdyn-artifacts").string()
                          : config_.artifact_dir;
-  executor_ = std::make_unique<LocalExecutor>(*store_, eo);
+  if (config_.executor == "slurm") {
+    SlurmOptions so_slurm = config_.slurm;
+    so_slurm.db_path = std::filesystem::absolute(config_.db_path).string();
+    eo.artifact_root = std::filesystem::absolute(eo.artifact_root).string();
+    executor_ = std::make_unique<SlurmExecutor>(*store_, eo, so_slurm);
+  } else if (config_.executor == "local") {
+    executor_ = std::make_unique<LocalExecutor>(*store_, eo);
+  } else {
+    *error = "--executor must be local or slurm, got '" + config_.executor + "'";
+    return false;
+  }
   service_ = std::make_unique<RunService>(*store_, *executor_, config_.limits, auth);
 
   grpc::EnableDefaultHealthCheckService(true);
@@ -146,7 +156,7 @@ bool ServerApp::start(std::string* error) {
   executor_->start();
   executor_->wake();  // runs left in the queue by an earlier process
   log_event(LogLevel::kInfo, "server_started",
-            {{"db", config_.db_path}, {"grpc_port", grpc_port_}, {"http_port", http_port_}, {"workers", eo.workers},
+            {{"db", config_.db_path}, {"grpc_port", grpc_port_}, {"http_port", http_port_}, {"workers", eo.workers}, {"executor", config_.executor},
              {"auth", auth ? "tokens" : "off"}, {"users", static_cast<int64_t>(tokens->size())},
              {"tls", tls ? (config_.tls_client_ca.empty() ? "on" : "mtls") : "off"}});
   return true;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "server/executor.h"
+#include "server/slurm_executor.h"
 #include "server/http_gateway.h"
 #include "server/run_service.h"
 #include "storage/store.h"
@@ -33,6 +34,8 @@ struct ServerConfig {
   ServerLimits limits;
   std::chrono::milliseconds default_wall_time{std::chrono::hours(1)};
   size_t max_message_bytes = 64 << 20;  // request size limit: gRPC messages and HTTP bodies
+  std::string executor = "local";  // "local": worker threads here; "slurm": batch jobs (docs/operations.md "Cluster")
+  SlurmOptions slurm;              // --executor slurm only; db_path is filled in from db_path
 };
 
 class ServerApp {
@@ -54,7 +57,7 @@ class ServerApp {
  private:
   ServerConfig config_;
   std::unique_ptr<storage::Store> store_;
-  std::unique_ptr<LocalExecutor> executor_;
+  std::unique_ptr<Executor> executor_;
   std::unique_ptr<RunService> service_;
   std::unique_ptr<grpc::Server> grpc_server_;
   std::unique_ptr<HttpGateway> http_;

@@ -2,11 +2,13 @@
 # (DESIGN.md "Layers": storage never includes gRPC).
 find_package(SQLite3 REQUIRED)
 add_library(fsdyn_storage STATIC
+  batch_ops.cc
   codec.cc
   migrations.cc
   paths.cc
   reader_pool.cc
   run_rows.cc
+  sqlite_store_batch.cc
   run_writer_impl.cc
   sqlite.cc
   sqlite_store.cc

@@ -86,10 +86,27 @@ constexpr const char* kV3 = R"sql(
 CREATE INDEX runs_owner ON runs(owner, state, create_time);
 )sql";
 
+// Version 4: batch execution (docs/operations.md "Cluster"). runs.batch_job is the scheduler's job of the
+// current attempt (empty = not submitted; the unsubmitted/live scans filter on it among the few QUEUED or
+// RUNNING rows the runs_queue index finds); runs.batch_marker is the completion marker the worker writes as it
+// ends the run. sweep_points holds the rows of a sweep run as an array job, one per point, until the task
+// that stores the last one gathers them into the run's channels.
+constexpr const char* kV4 = R"sql(
+ALTER TABLE runs ADD COLUMN batch_job TEXT NOT NULL DEFAULT '';
+ALTER TABLE runs ADD COLUMN batch_marker TEXT NOT NULL DEFAULT '';
+CREATE TABLE sweep_points(
+  run_id TEXT NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+  point INTEGER NOT NULL,
+  row BLOB NOT NULL,
+  PRIMARY KEY(run_id, point)
+) WITHOUT ROWID;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "runs, labels, channels, chunks", kV1},
     {2, "runs.note and the queue index", kV2},
     {3, "the owner index", kV3},
+    {4, "batch jobs: runs.batch_job, runs.batch_marker, sweep_points", kV4},
 };
 
 void rollback_quietly(Db& db) { sqlite3_exec(db.raw(), "ROLLBACK", nullptr, nullptr, nullptr); }

@@ -49,6 +49,18 @@ class SqliteStore : public Store {
   int64_t wait_for_change(const std::string& id, int64_t after_seq,
                           std::chrono::steady_clock::time_point deadline) override;
 
+  // Batch execution (sqlite_store_batch.cc).
+  std::vector<RunRecord> unsubmitted_runs(int limit) override;
+  std::vector<RunRecord> live_batch_runs() override;
+  Status set_batch_job(const std::string& id, const std::string& batch_job) override;
+  Status start_batch_run(const std::string& id, const std::string& job, bool array_task, RunRecord* started) override;
+  Status finish_batch_run(const std::string& id, const std::string& job, RunState state, const RunError& error,
+                          const std::string& summary, const std::string& marker) override;
+  Status end_batch_run(const std::string& id, RunState state, const RunError& error, const std::string& note) override;
+  Status requeue_batch_run(const std::string& id, bool keep_job, const std::string& note) override;
+  Status put_sweep_point(const std::string& id, int64_t point, const std::string& row, int64_t* stored) override;
+  std::vector<std::pair<int64_t, std::string>> sweep_points(const std::string& id) override;
+
   std::string integrity_check() override;
   void close() override;
 

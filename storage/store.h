@@ -84,6 +84,11 @@ struct RunRecord {
   std::string summary;  // serialized summary (opaque here)
   int64_t last_seq = 0; // highest committed chunk seq
   std::string note;     // e.g. "requeued after restart (was RUNNING)"
+  // Batch execution (docs/operations.md "Cluster"): the scheduler's job that runs this attempt ("1234"; the
+  // array jobs of a split sweep "1234,1240"), empty when the run is not (yet) submitted to one; and the
+  // completion marker its worker wrote as it ended the run ("SUCCEEDED by job 1234"), empty when none did.
+  std::string batch_job;
+  std::string batch_marker;
 };
 
 struct ChannelRecord {
@@ -176,7 +181,8 @@ class Store {
   // running runs). nullopt when no run qualifies.
   virtual std::optional<RunRecord> claim_next_run(const std::vector<std::string>& skip_owners) = 0;
   std::optional<RunRecord> claim_next_run() { return claim_next_run(std::vector<std::string>{}); }
-  // At start-up: every run left RUNNING by a previous process is put back to QUEUED (its stored chunks are
+  // At start-up: every run left RUNNING by a previous process (and not by a batch job, which runs on without
+  // the server: batch_job set) is put back to QUEUED (its stored chunks are
   // kept until the next attempt's begin_results, progress is cleared, note = "requeued after restart (was
   // RUNNING)"). Returns those ids. A run left CANCELLING is not rerun: it becomes CANCELLED (note "cancelled at
   // restart (was CANCELLING)", error code 1 reason CANCELLED); its ids go to *cancelled when given.
@@ -224,6 +230,38 @@ class Store {
   // the call), or the deadline passes; returns at once if the run is already terminal or has such a chunk.
   // Returns the run's last_seq at wake-up, -1 if the run does not exist (or was deleted meanwhile).
   virtual int64_t wait_for_change(const std::string& id, int64_t after_seq, std::chrono::steady_clock::time_point deadline) = 0;
+
+  // --- batch execution (runs executed by a cluster scheduler's jobs; docs/operations.md "Cluster") ---
+  // Default implementations answer FailedPrecondition / nothing, for stores that do not support it.
+  // QUEUED runs with no batch job, in queue order (priority desc, oldest first), at most `limit`.
+  virtual std::vector<RunRecord> unsubmitted_runs(int limit);
+  // Runs with a batch job that are not terminal (QUEUED and submitted, RUNNING, CANCELLING), oldest first.
+  virtual std::vector<RunRecord> live_batch_runs();
+  // Records the job that will run a QUEUED run with none. FailedPrecondition otherwise (e.g. cancelled
+  // meanwhile: the caller cancels the job it submitted).
+  virtual Status set_batch_job(const std::string& id, const std::string& batch_job);
+  // The worker's start: a QUEUED run whose batch_job lists `job` becomes RUNNING (start_time = now, attempt +
+  // 1). A RUNNING run of that job is restarted as a new attempt (the scheduler requeued the job itself),
+  // unless array_task (the array's other tasks started it). FailedPrecondition in any other case (cancelled,
+  // finished, or another job's run). *started (may be null) receives the run afterwards.
+  virtual Status start_batch_run(const std::string& id, const std::string& job, bool array_task, RunRecord* started);
+  // The worker's end: finish_run fenced by the job (FailedPrecondition unless batch_job lists `job`), and
+  // batch_marker = marker in the same transaction.
+  virtual Status finish_batch_run(const std::string& id, const std::string& job, RunState state,
+                                  const RunError& error, const std::string& summary, const std::string& marker);
+  // The server's end of a run whose job ended without its worker's marker: from QUEUED, RUNNING or
+  // CANCELLING to `state` (terminal) with error and note. FailedPrecondition when already terminal.
+  virtual Status end_batch_run(const std::string& id, RunState state, const RunError& error, const std::string& note);
+  // Back to QUEUED for a new attempt (the job was preempted, or its worker was told to stop), from QUEUED or
+  // RUNNING only (a CANCELLING run is ended CANCELLED instead, not rerun). Results of the attempt and its sweep points are deleted; batch_job is cleared unless keep_job (the scheduler runs
+  // the same job again). NotFound, or FailedPrecondition from any other state.
+  virtual Status requeue_batch_run(const std::string& id, bool keep_job, const std::string& note);
+  // One point of a sweep run as an array job: stores (or replaces) its row; *stored = points stored for the
+  // run afterwards, so that the task that stores the last one gathers them. FailedPrecondition unless the
+  // run is RUNNING.
+  virtual Status put_sweep_point(const std::string& id, int64_t point, const std::string& row, int64_t* stored);
+  // The stored points of a run, by point number.
+  virtual std::vector<std::pair<int64_t, std::string>> sweep_points(const std::string& id);
 
   // PRAGMA integrity_check result: "ok" when healthy.
   virtual std::string integrity_check() = 0;

@@ -138,7 +138,8 @@ Status op_claim_next_run(WriterState& w, const std::vector<std::string>& skip_ow
 Status op_requeue_interrupted(WriterState& w, std::vector<std::string>* requeued, std::vector<std::string>* cancelled) {
   std::vector<std::pair<std::string, RunState>> found;
   {
-    auto s = w.db.use("SELECT id, state FROM runs WHERE state IN (?, ?) ORDER BY create_time, id");
+    // Runs of batch jobs run on without this process; their executor follows them (docs/operations.md).
+    auto s = w.db.use("SELECT id, state FROM runs WHERE state IN (?, ?) AND batch_job = '' ORDER BY create_time, id");
     s->bind(1, static_cast<int>(RunState::kRunning)).bind(2, static_cast<int>(RunState::kCancelling));
     while (s->step()) found.emplace_back(s->text(0), static_cast<RunState>(s->int64(1)));
   }

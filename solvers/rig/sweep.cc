@@ -209,7 +209,19 @@ SolverOutcome run_sweep(const SweepParams& s, SolverContext& ctx) {
       },
       &stopped);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return record_sweep(s, pts, wall, stopped, ctx);
+}
 
+int64_t sweep_point_count(const SweepParams& s) { return point_count(s); }
+
+SweepPoint evaluate_sweep_point(const SweepParams& s, int64_t index) {
+  const std::atomic<bool> never{false};
+  return evaluate_point(s, index, never);
+}
+
+SolverOutcome record_sweep(const SweepParams& s, const std::vector<SweepPoint>& pts, double wall, bool stopped,
+                           SolverContext& ctx) {
+  const int64_t n = point_count(s);
   std::vector<ChannelInfo> ch;
   for (std::size_t a = 0; a < s.axes.size(); ++a)
     ch.push_back({"param" + std::to_string(a + 1), "1", "value of " + s.axes[a].parameter + " (SI)"});

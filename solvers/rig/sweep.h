@@ -57,6 +57,14 @@ struct SweepPoint {
 // Runs all points; records the map and summary entries into ctx. REQUIRES: validate found nothing.
 SolverOutcome run_sweep(const SweepParams& s, SolverContext& ctx);
 
+// The pieces of run_sweep, for a sweep whose points are evaluated elsewhere (one batch job per point,
+// docs/operations.md "Cluster"): the number of points, one point by its row-major index, and the recording
+// of all points (in index order) into ctx, exactly as run_sweep records them.
+int64_t sweep_point_count(const SweepParams& s);
+SweepPoint evaluate_sweep_point(const SweepParams& s, int64_t index);
+SolverOutcome record_sweep(const SweepParams& s, const std::vector<SweepPoint>& points, double wall_seconds,
+                           bool stopped, SolverContext& ctx);
+
 // The same points without a context (for programs and tests); honours no stop flag.
 std::vector<SweepPoint> sweep_points(const SweepParams& s);
 
