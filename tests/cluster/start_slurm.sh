@@ -34,6 +34,7 @@ mkdir -p "$state_dir/spool" "$state_dir/state" "$state_dir/log"
 
 host=$(hostname -s)
 user=$(id -un)
+mkdir -p "$state_dir/spool/slurmd-$host"
 # What the node really has (slurmd -C), so that slurmd does not register the node as INVAL.
 hw=$(slurmd -C | head -n1)
 cpus=$(sed -n 's/.*CPUs=\([0-9]*\).*/\1/p' <<<"$hw")

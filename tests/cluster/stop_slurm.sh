@@ -4,7 +4,8 @@
 set -uo pipefail
 state_dir=${1:?usage: stop_slurm.sh STATE_DIR}
 [ -d "$state_dir" ] || exit 0
-if [ -f "$state_dir/slurm.conf" ]; then
+ctld_pidfile="$state_dir/slurmctld.launcher.pid"
+if [ -f "$state_dir/slurm.conf" ] && [ -f "$ctld_pidfile" ] && kill -0 "$(cat "$ctld_pidfile")" 2>/dev/null; then
   SLURM_CONF="$state_dir/slurm.conf" scancel --full --quiet --user="$(id -un)" >/dev/null 2>&1 || true
 fi
 for name in slurmd slurmctld; do
