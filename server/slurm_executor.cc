@@ -75,6 +75,14 @@ SlurmExecutor::SlurmExecutor(storage::Store& store, ExecutorOptions options, Slu
 SlurmExecutor::~SlurmExecutor() { shutdown(); }
 
 void SlurmExecutor::start() {
+  configure();
+  std::lock_guard lock(mutex_);
+  if (started_) return;
+  started_ = true;
+  thread_ = std::thread([this] { loop(); });
+}
+
+void SlurmExecutor::configure() {
   const CommandResult r = run_command({slurm_.scontrol, "show", "config"});
   if (r.ok()) {
     config_ = parse_scontrol_config(r.out);
@@ -88,10 +96,6 @@ void SlurmExecutor::start() {
             {{"worker", slurm_.worker}, {"max_array_size", config_.max_array_size},
              {"status_query", config_.accounting ? "sacct" : "squeue"}, {"log_dir", slurm_.log_dir},
              {"partition", slurm_.partition}, {"poll_interval_ms", static_cast<int64_t>(slurm_.poll_interval.count())}});
-  std::lock_guard lock(mutex_);
-  if (started_) return;
-  started_ = true;
-  thread_ = std::thread([this] { loop(); });
 }
 
 void SlurmExecutor::wake() {

@@ -48,8 +48,10 @@ class SlurmExecutor final : public Executor {
   SlurmExecutor(storage::Store& store, ExecutorOptions options, SlurmOptions slurm);
   ~SlurmExecutor() override;
 
-  // Reads the cluster's configuration (scontrol show config) and starts the poll thread.
+  // configure(), then starts the poll thread.
   void start() override;
+  // Reads the cluster's configuration (scontrol show config: MaxArraySize, accounting).
+  void configure();
   void wake() override;
   bool cancel(const std::string& run_id) override;
   void shutdown() override;

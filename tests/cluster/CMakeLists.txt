@@ -4,7 +4,7 @@
 #  - cluster_slurm_tests (label integration): fsdynd --executor slurm on a real single-node Slurm that the
 #    fixture cluster.slurm starts (tests/cluster/start_slurm.sh) and stops. Without the Slurm packages
 #    (Makefile DEB_PACKAGES) the fixture fails, and so do these tests: they never skip silently.
-add_executable(cluster_unit_tests slurm_sbatch_test.cc slurm_status_test.cc batch_worker_test.cc)
+add_executable(cluster_unit_tests slurm_sbatch_test.cc slurm_status_test.cc slurm_executor_test.cc batch_worker_test.cc)
 target_link_libraries(cluster_unit_tests PRIVATE fsdyn_server_core GTest::gtest_main)
 gtest_discover_tests(cluster_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -74,6 +74,9 @@ SwitchType=switch/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core_Memory
 SchedulerType=sched/backfill
+# Start jobs as soon as resources free up (the defaults delay batch jobs by up to 3 s and backfill every 30 s:
+# 20 one-second array tasks took 30 s on 2 CPUs, 11 s with these).
+SchedulerParameters=batch_sched_delay=0,sched_min_interval=0,default_queue_depth=1000,bf_interval=1
 ReturnToService=2
 # Finished jobs stay visible to squeue for this long (the server reads their end state from it).
 MinJobAge=120
