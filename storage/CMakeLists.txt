@@ -4,6 +4,7 @@ find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
 add_library(fsdyn_storage STATIC
+  batch_ops.cc
   codec.cc
   migrations.cc
   paths.cc
@@ -17,6 +18,7 @@ add_library(fsdyn_storage STATIC
   postgres_write_queue.cc
   reader_pool.cc
   run_rows.cc
+  sqlite_store_batch.cc
   run_writer_impl.cc
   sqlite.cc
   sqlite_store.cc
