@@ -24,6 +24,18 @@ target_link_libraries(fsdyn_server_core PUBLIC fsdyn_jobs fsdyn_storage fsdyn_ex
 # Plots and exports over HTTP (issue 9): server/http_results_routes.cc on results/ (fsdyn_results).
 target_sources(fsdyn_server_core PRIVATE http_results_routes.cc)
 target_link_libraries(fsdyn_server_core PUBLIC fsdyn_results)
+# The web page (issue 19, docs/web.md): server/web/dist/ (bundled by `make web`, committed) compiled in.
+foreach(asset index.html app.js app.css)
+  string(MAKE_C_IDENTIFIER "web_${asset}" fn)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${fn}.cc)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/web/dist/${asset} -DIN_NAME=server/web/dist/${asset}
+            -DOUT=${out} -DNAME=${fn} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_file.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/dist/${asset} ${CMAKE_CURRENT_SOURCE_DIR}/embed_file.cmake)
+  target_sources(fsdyn_server_core PRIVATE ${out})
+endforeach()
+target_sources(fsdyn_server_core PRIVATE web_routes.cc)
 fsdyn_unity_build(fsdyn_server_core)
 
 add_executable(fsdynd main.cc)

@@ -11,6 +11,7 @@
 #include "server/http_util.h"
 #include "server/openapi_document.h"
 #include "server/process_memory.h"
+#include "server/web_routes.h"
 
 namespace fsdyn::server {
 
@@ -145,6 +146,7 @@ void HttpGateway::install_routes() {
   s.set_pre_routing_handler([this, tokens](const httplib::Request& req, httplib::Response& res) {
     set_thread_caller(std::nullopt);
     if (req.path == "/healthz" || req.path == "/v1/openapi.json") return httplib::Server::HandlerResponse::Unhandled;
+    if (req.method == "GET" && is_web_asset_path(req.path)) return httplib::Server::HandlerResponse::Unhandled;
     if (!tokens || tokens->empty()) {
       set_thread_caller(Caller{kLocalUser, true, req.remote_addr});
       return httplib::Server::HandlerResponse::Unhandled;
@@ -315,6 +317,7 @@ void HttpGateway::install_routes() {
     }
   });
   install_results_routes(s, service_);  // plots and exports (issue 9, server/http_results_routes.h)
+  install_web_routes(s);                // the web page (issue 19, server/web_routes.h)
   s.Get("/v1/examples", [this](const httplib::Request&, httplib::Response& res) {
     send(res, service_.list_examples(fsdyn::v1::ListExamplesRequest{}));
   });
