@@ -7,6 +7,7 @@
 #   make bench     the benchmarks, each printing its figure and ratio to its anchor
 #   make loadtest  50 clients for 60 s against a real fsdynd: p99 GetRun latency, resident memory, errors
 #   make fuzz      deps-fuzz + the libFuzzer targets (clang) for FUZZ_SECONDS each, in build/fuzz
+#   make web       rebuild the web page's bundle (server/web/dist/, committed) from server/web/src with npm
 #   make test-sanitize  the unit, validation and integration tests under ASan + UBSan, in build/sanitize
 
 BUILD_DIR ?= build/release
@@ -21,7 +22,8 @@ DEB_PACKAGES := build-essential cmake pkg-config \
   libgtest-dev libgmock-dev libbenchmark-dev libssl-dev openssl \
   python3 python3-grpcio python3-protobuf \
   calculix-ccx \
-  libcairo2-dev libhdf5-dev hdf5-tools
+  libcairo2-dev libhdf5-dev hdf5-tools \
+  chromium chromium-driver python3-selenium python3-numpy python3-venv
 
 # Only `make fuzz` needs these (libFuzzer ships with clang's runtime libraries), so `make test` does not.
 FUZZ_PACKAGES := clang libclang-rt-dev
@@ -31,7 +33,7 @@ SANITIZE_DIR ?= build/sanitize
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: deps deps-fuzz build test demo validate bench loadtest fuzz test-sanitize clean format
+.PHONY: deps deps-fuzz build test demo validate bench loadtest fuzz test-sanitize clean format web
 
 deps:
 	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -65,6 +67,11 @@ validate: build
 bench: build
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target benches
 	@bash bench/run_all.sh $(BUILD_DIR)
+
+# The web page's bundle (server/web/dist/, committed; docs/web.md): npm ci installs the versions pinned in
+# server/web/package-lock.json (uPlot, esbuild), build.mjs bundles. Needs node and npm; `make test` does not.
+web:
+	cd server/web && npm ci --no-audit --no-fund && node build.mjs
 
 format:
 	git ls-files '*.h' '*.cc' | xargs clang-format -i

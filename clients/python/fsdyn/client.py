@@ -32,7 +32,10 @@ _RETRY = (grpc.StatusCode.UNAVAILABLE, grpc.StatusCode.DEADLINE_EXCEEDED)
 @dataclass
 class Chunk:
     """One message of a result stream: a stored chunk of one channel (`seq`, `channel`, `unit`, `t`,
-    `values` as numpy arrays), or a heartbeat (`channel` empty, `fraction` and `sim_time` set)."""
+    `values` as numpy arrays), or a heartbeat (`channel` empty, `fraction` and `sim_time` set).
+    `restarted` is set on the first chunk after the server restarted the run from the beginning (a run found
+    RUNNING at a server's start is requeued, attempt + 1, and its stored samples are written again): what was
+    received before it is void."""
     seq: int
     channel: str
     unit: str
@@ -40,6 +43,7 @@ class Chunk:
     values: np.ndarray
     fraction: float
     sim_time: float
+    restarted: bool = False
 
 
 class Client:
@@ -208,6 +212,7 @@ class Run:
         `reconnect_timeout` seconds of failed attempts; the iterator ends only on the stream's final message
         (docs/api.md "Result streams"), after which the Run is refreshed to the terminal state."""
         last = after_seq
+        last_t: Dict[str, float] = {}  # per channel, to see a restarted run's samples begin again
         failing_since = None
         while True:
             req = runs_pb2.StreamRunResultsRequest(id=self.id, after_seq=last, channels=list(channels))
@@ -218,9 +223,14 @@ class Run:
                         self.proto = m.run
                         return
                     last = max(last, m.seq)
+                    restarted = bool(m.channel and m.t and m.channel in last_t and m.t[0] <= last_t[m.channel])
+                    if restarted:
+                        last_t.clear()
+                    if m.channel and m.t:
+                        last_t[m.channel] = m.t[-1]
                     if m.channel or heartbeats:
                         yield Chunk(m.seq, m.channel, m.unit, np.asarray(m.t), np.asarray(m.values),
-                                    m.progress.fraction, m.progress.sim_time)
+                                    m.progress.fraction, m.progress.sim_time, restarted)
             except grpc.RpcError as e:
                 if e.code() not in _RETRY:
                     raise from_rpc_error(e) from None
