@@ -35,7 +35,7 @@ foreach(asset index.html app.js app.css)
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/dist/${asset} ${CMAKE_CURRENT_SOURCE_DIR}/embed_file.cmake)
   target_sources(fsdyn_server_core PRIVATE ${out})
 endforeach()
-target_sources(fsdyn_server_core PRIVATE web_routes.cc)
+target_sources(fsdyn_server_core PRIVATE web_routes.cc http_compression.cc)
 fsdyn_unity_build(fsdyn_server_core)
 
 add_executable(fsdynd main.cc)

@@ -7,6 +7,7 @@
 #include <google/protobuf/util/json_util.h>
 #include <httplib.h>
 
+#include "server/http_compression.h"
 #include "server/http_results_routes.h"
 #include "server/http_util.h"
 #include "server/openapi_document.h"
@@ -145,6 +146,7 @@ void HttpGateway::install_routes() {
   const size_t max_body = options_.max_body_bytes;
   s.set_pre_routing_handler([this, tokens](const httplib::Request& req, httplib::Response& res) {
     set_thread_caller(std::nullopt);
+    drop_brotli_from_accept_encoding(req);  // server/http_compression.h
     if (req.path == "/healthz" || req.path == "/v1/openapi.json") return httplib::Server::HandlerResponse::Unhandled;
     if (req.method == "GET" && is_web_asset_path(req.path)) return httplib::Server::HandlerResponse::Unhandled;
     if (!tokens || tokens->empty()) {

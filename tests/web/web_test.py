@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The web page in a real browser (issue 19, docs/web.md): headless Chromium driven by Selenium against a real
 fsdynd with two users. Checks, each against what the API says:
-  1. GET / serves the page without a token, with a script-src 'self' Content-Security-Policy.
+  1. GET / serves the page without a token, with a script-src 'self' Content-Security-Policy; a browser's
+     Accept-Encoding (gzip, deflate, br) is answered with gzip (brotli at quality 11 took seconds).
   2. Sign-in with alice's token; bob's run (created over HTTP) is not in alice's runs list.
   3. Submit rig/seed_nominal from the Submit page; the run page shows it SUCCEEDED (GetRun agrees), and the
      plot canvas is drawn: more than 300 pixels in the first series' colour (#1f6fd1), not just axes.
@@ -73,6 +74,12 @@ def main():
         with urllib.request.urlopen(server.url + "/web/app.js") as r:
             csp = r.headers.get("Content-Security-Policy", "")
         check("script-src 'self'" in csp, f"the bundle carries a script-src 'self' CSP ({csp[:60]}...)")
+        # Browsers ask for brotli; the gateway answers gzip (server/http_compression.h: brotli took 2.9 s).
+        req = urllib.request.Request(server.url + "/v1/examples", headers={"Accept-Encoding": "gzip, deflate, br"})
+        req.add_header("Authorization", "Bearer alice-token-0123456789")
+        with urllib.request.urlopen(req) as r:
+            encoding = r.headers.get("Content-Encoding")
+        check(encoding == "gzip", f"a browser's Accept-Encoding gets gzip, not brotli ({encoding})")
         status, bob_run = server.http("POST", "/v1/runs", {"example": "rig/seed_nominal", "labels": {"owner": "bob"}},
                                       token="bob-token-0123456789")
         check(status == 200, f"bob creates a run over HTTP ({status})")

@@ -143,6 +143,7 @@ export function run_view(root, id, params) {
     const max_points = 4 * Math.ceil(plot_box.clientWidth || 800);
     const started = performance.now();
     const fresh = await get_json(run_path(id));
+    const t_run = performance.now();
     const series = [];
     const units = new Map((fresh.channels || []).map((c) => [c.name, c.unit]));
     if (names.length) {
@@ -162,8 +163,12 @@ export function run_view(root, id, params) {
       }
     }
     if (!alive) return;
+    const t_history = performance.now();
     plot.set_series(series);
-    window.__fsdyn_plot_ms = performance.now() - started;  // bench/web: fetch + first draw
+    // bench/web: GetRun + ReadTimeHistory + first draw, and each part.
+    const t_drawn = performance.now();
+    window.__fsdyn_plot_timing = { get_run: t_run - started, history: t_history - t_run, draw: t_drawn - t_history };
+    window.__fsdyn_plot_ms = t_drawn - started;
     window.__fsdyn_plot_points = series.reduce((n, s) => n + s.t.length, 0);
     const held = series.reduce((n, s) => n + s.t.length, 0);
     const stored = (fresh.channels || []).filter((c) => chosen.has(c.name)).reduce((n, c) => n + Number(c.samples || 0), 0);

@@ -34,6 +34,7 @@ export function runs_view(root, params) {
   };
   let tokens = [""];  // page tokens of the pages seen, for "previous"
   let page = 0;
+  let total = 0;
   let timer = null;
   let alive = true;
 
@@ -79,6 +80,7 @@ export function runs_view(root, params) {
       if (tokens[page]) q.set("page_token", tokens[page]);
       const r = await get_json(`/v1/runs?${q}`);
       tokens[page + 1] = r.nextPageToken || "";
+      total = r.totalSize || 0;
       return r.runs || [];
     }
     // Title search: scan up to SEARCH_SCAN runs in the chosen order, keep the matches, page them here.
@@ -96,6 +98,7 @@ export function runs_view(root, params) {
     }
     const start = page * PAGE_SIZE;
     tokens[page + 1] = found.length > start + PAGE_SIZE ? "more" : "";
+    total = found.length;
     return found.slice(start, start + PAGE_SIZE);
   }
 
@@ -107,7 +110,10 @@ export function runs_view(root, params) {
       if (!alive) return;
       error.hidden = true;
       render(runs);
-      status.textContent = `page ${page + 1} · ${runs.length} run${runs.length === 1 ? "" : "s"}`;
+      const first = page * PAGE_SIZE;
+      status.textContent = runs.length
+        ? `${(first + 1).toLocaleString()}–${(first + runs.length).toLocaleString()} of ${total.toLocaleString()}${form.q ? " matching (of the newest " + SEARCH_SCAN + ")" : ""}`
+        : "";
     } catch (e) {
       error.hidden = false;
       error.textContent = e.message;
