@@ -68,3 +68,8 @@ for r in runs:
 PY
 echo
 echo "== demo done; server log: $demo_dir/fsdynd.log"
+# The web page (docs/web.md) shows these runs with their plots; at a terminal the server stays up for it.
+echo "== the web page: http://127.0.0.1:$http_port/"
+if [ -t 0 ] && [ -t 1 ]; then
+  read -r -p "   fsdynd keeps serving the page; press Enter to stop it. " _ || true
+fi

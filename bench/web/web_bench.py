@@ -102,15 +102,9 @@ def main():
             draw, all_draw = timed_load(d, url, "__fsdyn_plot_ms")
             drawn = d.execute_script("return window.__fsdyn_plot_points")
             parts = d.execute_script("return window.__fsdyn_plot_timing")
-            print("  last load: " + ", ".join(f"{k} {v:.0f} ms" for k, v in parts.items()))
-            res = d.execute_script("return performance.getEntriesByType('resource').filter(e => e.name.includes('/history')).map(e => [e.name, e.requestStart - e.startTime, e.responseStart - e.requestStart, e.responseEnd - e.responseStart])")
-            for r in res: print("   ", r)
-            for mp in (4400, 5600):
-                t0 = time.time()
-                server.http("GET", f"/v1/runs/{run['id']}/history?channels={','.join(channels)}&max_points={mp}")
-                print(f"  python: history max_points={mp}: {(time.time() - t0) * 1000:.0f} ms")
             print(f"web plot of {samples} samples (decimated to {drawn} points): {draw:.0f} ms median of "
                   f"{[round(x) for x in all_draw]}; ratio to the {GOAL_MS:.0f} ms goal {draw / GOAL_MS:.2f}")
+            print("  the last load's parts: " + ", ".join(f"{k} {v:.0f} ms" for k, v in parts.items()))
             t0 = time.time()
             server.http("GET", f"/v1/runs/{run['id']}/history?channels={','.join(channels)}")
             full = (time.time() - t0) * 1000

@@ -10,7 +10,9 @@ against a real fsdynd with two users:
   - cancel() of a long run ends CANCELLED;
   - stream() of a live run survives a server restart (SIGKILL, then a new fsdynd on the same ports and
     database): the iterator resumes by itself and ends with the run SUCCEEDED, and the samples it delivered
-    (after its restart marker) equal the stored history exactly.
+    (after its restart marker) equal the stored history exactly;
+  - docs/examples/sweep_stability_map.py runs and writes its PNG, and the unstable points it counted equal the
+    sweep's own summary (unstable_points, of points).
 Usage: client_test.py FSDYND REPO_ROOT WORK_DIR. Exit 0 pass, 1 fail, 77 skip (no venv/pip).
 """
 import os
@@ -43,7 +45,9 @@ def install(repo, work):
     return py
 
 
-def checks(fsdynd):
+def checks(fsdynd, repo):
+    global REPO
+    REPO = repo
     sys.path.insert(0, HERE)
     import numpy as np
     import fsdyn
@@ -122,6 +126,23 @@ def checks(fsdynd):
         t, v = np.concatenate(got_t), np.concatenate(got_v)
         check(np.array_equal(t, stored["t"]) and np.array_equal(v, stored["lambda1"]),
               f"the resumed stream delivered the stored history exactly ({len(t)} vs {len(stored['t'])} samples)")
+
+        # The docs' example (docs/python.md) end to end, when matplotlib is installed.
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            print("note: no matplotlib (python3-matplotlib); the docs' example is not run")
+        else:
+            png = os.path.join(tmp, "stability_map.png")
+            example = os.path.join(REPO, "docs", "examples", "sweep_stability_map.py")
+            r = subprocess.run([sys.executable, example, png], env=dict(os.environ, FSDYN_ADDR=server.grpc_addr,
+                                                                        FSDYN_TOKEN=ALICE), capture_output=True, text=True)
+            print(r.stdout.strip())
+            # The script's count of unstable points (its verdict == 2 cells) against the sweep's own summary.
+            made = next(iter(alice.list(labels={"notebook": "stability-map"})), None)
+            want = f"{int(made.summary['unstable_points'])} of {int(made.summary['points'])} points unstable" if made else "?"
+            check(r.returncode == 0 and os.path.getsize(png) > 10000 and want in r.stdout,
+                  f"docs/examples/sweep_stability_map.py writes its map (rc {r.returncode}{' ' + r.stderr[-300:] if r.returncode else ''})")
     finally:
         server.stop()
     if failures:
@@ -133,9 +154,10 @@ def checks(fsdynd):
 
 if __name__ == "__main__":
     if sys.argv[1] == "--checks":
-        sys.exit(checks(sys.argv[2]))
+        sys.exit(checks(sys.argv[2], sys.argv[3]))
     fsdynd_bin, repo, work = sys.argv[1:4]
     os.makedirs(work, exist_ok=True)
     python = install(repo, work)
-    sys.exit(subprocess.run([python, os.path.abspath(__file__), "--checks", os.path.abspath(fsdynd_bin)],
+    sys.exit(subprocess.run([python, os.path.abspath(__file__), "--checks", os.path.abspath(fsdynd_bin),
+                             os.path.abspath(repo)],
                             cwd=work).returncode)
