@@ -4,8 +4,9 @@ fsdynd with two users. Checks, each against what the API says:
   1. GET / serves the page without a token, with a script-src 'self' Content-Security-Policy; a browser's
      Accept-Encoding (gzip, deflate, br) is answered with gzip (brotli at quality 11 took seconds).
   2. Sign-in with alice's token; bob's run (created over HTTP) is not in alice's runs list.
-  3. Submit rig/seed_nominal from the Submit page; the run page shows it SUCCEEDED (GetRun agrees), and the
-     plot canvas is drawn: more than 300 pixels in the first series' colour (#1f6fd1), not just axes.
+  3. Submit slosh/broken_dam_80x20 from the Submit page; while it runs, the plot's sample count grows (the
+     SSE stream); it ends SUCCEEDED (GetRun agrees) with every stored sample of the plotted channel in the
+     plot, and the canvas is drawn: more than 300 pixels in the first series' colour (#1f6fd1), not just axes.
   4. A bad spec (pendulum length -1) shows the server's violation `rig.pendulum.length` beside its line.
 Screenshots of each page go to OUT_DIR (paths printed).
 Usage: web_test.py FSDYND OUT_DIR. Exit 0 pass, 1 fail, 77 skip (no chromium/chromedriver/selenium).
@@ -93,18 +94,34 @@ def main():
         d.find_element(By.ID, "sign-in").click()
         wait.until(lambda d: d.find_elements(By.ID, "runs-table"))
 
-        # Submit from the page.
-        d.get(server.url + "/#/submit?example=rig/seed_nominal")
-        wait.until(lambda d: "seed" in d.find_element(By.ID, "spec-editor").get_attribute("value").lower()
-                   or len(d.find_element(By.ID, "spec-editor").get_attribute("value")) > 100)
+        # Submit from the page: the seed's dam break (about 8 s of CPU), to watch it run.
+        d.get(server.url + "/#/submit?example=slosh/broken_dam_80x20")
+        wait.until(lambda d: len(d.find_element(By.ID, "spec-editor").get_attribute("value")) > 100)
         d.find_element(By.ID, "labels").send_keys("campaign=web-test")
         d.find_element(By.ID, "submit").click()
         wait.until(lambda d: "#/run/" in d.current_url)
         run_id = d.current_url.split("#/run/")[1].split("?")[0]
-        WebDriverWait(d, 60).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".run-header .state-succeeded"))
+
+        def live_samples():
+            """(state, samples in the plot) as the page shows them."""
+            state = d.find_element(By.CSS_SELECTOR, ".run-header .badge").text
+            note = d.find_element(By.ID, "plot-note").text
+            return state, int(note.split(" ")[0].replace(",", "")) if note[:1].isdigit() else 0
+
+        WebDriverWait(d, 90).until(lambda d: live_samples()[0] == "RUNNING" and live_samples()[1] > 0)
+        first = live_samples()
+        time.sleep(2)
+        second = live_samples()
+        check(second[0] != "RUNNING" or second[1] > first[1],
+              f"the plot grows while the run streams ({first} -> {second})")
+        WebDriverWait(d, 120).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".run-header .state-succeeded"))
         status, run = server.http("GET", f"/v1/runs/{run_id}", token="alice-token-0123456789")
         check(run.get("state") == "SUCCEEDED" and run.get("owner") == "alice",
               f"the page's run {run_id} is SUCCEEDED and alice's over the API")
+        stored = next(int(c["samples"]) for c in run["channels"] if c["name"] == "kinetic_energy")
+        WebDriverWait(d, 10).until(lambda d: live_samples()[1] >= stored)
+        check(live_samples()[1] == stored, f"the plot holds every stored sample of kinetic_energy "
+                                           f"({live_samples()[1]} of {stored})")
         # The plot: pixels of the first series' colour on uPlot's canvas.
         blue = 0
         for _ in range(40):

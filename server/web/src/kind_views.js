@@ -49,7 +49,8 @@ export function kind_view(box, run) {
 function picture(path, alt) {
   const img = h("img", { class: "view", alt });
   const fig = h("figure", {}, img);
-  blob_url(path).then((u) => (img.src = u), (e) => fig.replaceChildren(h("p", { class: "muted" }, `${alt}: ${e.message}`)));
+  const why = (e) => [e.message, ...(e.violations || []).map((v) => `${v.field}: ${v.description}`)].join("; ");
+  blob_url(path).then((u) => (img.src = u), (e) => fig.replaceChildren(h("p", { class: "muted" }, `${alt}: ${why(e)}`)));
   return fig;
 }
 

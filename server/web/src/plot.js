@@ -78,8 +78,9 @@ export class TimePlot {
     const scale_of = (u) => "y_" + (units.indexOf(u) < 2 ? units.indexOf(u) : 1);
     const axis_label = (k) => units.filter((_, i) => (k === 0 ? i === 0 : i >= 1)).map((u) => `[${u || "-"}]`).join(" ");
     const self = this;
+    const x_label = typeof this.opts.x_label === "function" ? this.opts.x_label() : this.opts.x_label || "t [s]";
     const axes = [
-      { label: this.opts.x_label || "t [s]", stroke: "#444", grid: { stroke: "#eee" }, ticks: { stroke: "#ddd" } },
+      { label: x_label, stroke: "#444", grid: { stroke: "#eee" }, ticks: { stroke: "#ddd" } },
       { scale: "y_0", label: axis_label(0), stroke: "#444", grid: { stroke: "#eee" }, ticks: { stroke: "#ddd" }, size: 64 },
     ];
     if (units.length > 1)
@@ -90,7 +91,7 @@ export class TimePlot {
       scales: { x: { time: false }, y_0: { auto: true }, y_1: { auto: true } },
       axes,
       series: [
-        { label: "t [s]", value: (u, v) => (v === null || v === undefined ? "–" : format_value(v)) },
+        { label: x_label, value: (u, v) => (v === null || v === undefined ? "–" : format_value(v)) },
         ...this.series.map((s) => ({
           label: `${s.label} [${s.unit || "-"}]`,
           scale: scale_of(s.unit),
@@ -106,19 +107,27 @@ export class TimePlot {
       hooks: {
         setScale: [
           (u, key) => {
-            if (key !== "x" || !self.opts.on_zoom || self.redrawing) return;
+            // Only the user's zoom, wheel and pan count (uPlot runs these hooks later, batched, so the
+            // user's actions mark themselves: setSelect and the wheel/pan plugin).
+            if (key !== "x" || !self.user_zoomed || !self.opts.on_zoom) return;
             const { min, max } = u.scales.x;
             clearTimeout(self.zoom_timer);
             self.zoom_timer = setTimeout(() => self.opts.on_zoom(min, max), 250);
           },
         ],
+        setSelect: [
+          (u) => {
+            if (u.select.width > 0) self.user_zoomed = true;
+          },
+        ],
       },
-      plugins: [wheel_zoom_and_pan()],
+      plugins: [wheel_zoom_and_pan(() => (self.user_zoomed = true))],
     };
+    this.user_zoomed = false;
     this.uplot = new uPlot(opts, this.data(), this.container);
     this.uplot.over.addEventListener("dblclick", () => {
       this.detail = null;
-      this.zoomed = false;
+      this.user_zoomed = false;
       this.redraw(true);
     });
   }
@@ -136,25 +145,16 @@ export class TimePlot {
     return uPlot.join(cols.map((c) => [c[0], c[1]]));
   }
 
-  // Redraws with the current data, keeping a zoomed x range unless `reset`.
+  // Redraws with the current data: a range the user zoomed to stays (unless `reset`), else the x axis
+  // follows the data as it grows.
   redraw(reset = false) {
     if (!this.uplot) return;
     const t_start = performance.now();
-    const keep = !reset && this.zoomed_range();
-    this.redrawing = true;
+    const keep = !reset && this.user_zoomed ? { min: this.uplot.scales.x.min, max: this.uplot.scales.x.max } : null;
     this.uplot.setData(this.data(), !keep);
     if (keep) this.uplot.setScale("x", keep);
-    this.redrawing = false;
     this.last_draw_ms = performance.now() - t_start;
-  }
-
-  zoomed_range() {
-    if (!this.uplot) return null;
-    const { min, max } = this.uplot.scales.x;
-    const all = this.series.filter((s) => s.t.length);
-    if (!all.length || min === null) return null;
-    const lo = Math.min(...all.map((s) => s.t[0])), hi = Math.max(...all.map((s) => s.t[s.t.length - 1]));
-    return min > lo + 1e-12 * Math.abs(hi - lo) || max < hi - 1e-9 * Math.abs(hi - lo) ? { min, max } : null;
+    if (this.opts.on_redraw) this.opts.on_redraw(this);
   }
 
   resize() {
@@ -167,8 +167,8 @@ export class TimePlot {
   }
 }
 
-// Wheel zooms the x axis about the cursor; shift-drag pans it.
-function wheel_zoom_and_pan() {
+// Wheel zooms the x axis about the cursor; shift-drag pans it; each calls on_user_zoom first.
+function wheel_zoom_and_pan(on_user_zoom) {
   return {
     hooks: {
       ready: (u) => {
@@ -179,6 +179,7 @@ function wheel_zoom_and_pan() {
           if (min === null) return;
           const x = u.posToVal(e.offsetX, "x");
           const f = e.deltaY < 0 ? 0.8 : 1.25;
+          on_user_zoom();
           u.setScale("x", { min: x - (x - min) * f, max: x + (max - x) * f });
         }, { passive: false });
         over.addEventListener("mousedown", (e) => {
@@ -190,6 +191,7 @@ function wheel_zoom_and_pan() {
           const per_px = (max - min) / u.bbox.width * devicePixelRatio;
           const move = (m) => {
             const dx = (m.clientX - x0) * per_px;
+            on_user_zoom();
             u.setScale("x", { min: min - dx, max: max - dx });
           };
           const up = () => {

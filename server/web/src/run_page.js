@@ -39,7 +39,7 @@ export function run_view(root, id, params) {
   const plot_box = h("div", { class: "plot", id: "plot" });
   const picker = h("div", { class: "channel-picker" });
   const compare_input = h("input", { type: "text", id: "compare", placeholder: "run ids to overlay, comma-separated", value: overlays.join(",") });
-  const plot_note = h("span", { class: "muted" });
+  const plot_note = h("span", { class: "muted", id: "plot-note" });
   const kind_box = h("section", { class: "card", id: "kind-view" });
   const summary_box = h("section", { class: "card" });
   const spec_box = h("section", { class: "card" });
@@ -59,7 +59,18 @@ export function run_view(root, id, params) {
     kind_box, summary_box, spec_box, files_box,
   );
 
-  const plot = new TimePlot(plot_box, { height: 380, on_zoom: (t0, t1) => zoom(t0, t1) });
+  // A sweep stores one row per point with t = the point's index (docs/results.md "sweep").
+  const x_label = () => (run && run.kind === "sweep" ? "sweep point" : "t [s]");
+  const plot = new TimePlot(plot_box, { height: 380, x_label, on_zoom: (t0, t1) => zoom(t0, t1), on_redraw: () => note() });
+  let stored_at_load = 0, held_at_load = 0;
+  function note() {
+    // Samples stored grow with the stream as the held ones do.
+    if (!chosen.size) return (plot_note.textContent = "Pick channels to plot.");
+    const held = plot.series.filter((s) => s.run === id).reduce((n, s) => n + s.t.length, 0);
+    const decimated = stored_at_load > held_at_load;
+    plot_note.textContent = `${held.toLocaleString()} samples` +
+      (decimated ? ` (min-max decimated from ${stored_at_load.toLocaleString()} stored; zoom in for detail)` : "");
+  }
 
   function show_error(e) {
     error.hidden = false;
@@ -86,7 +97,9 @@ export function run_view(root, id, params) {
         fact("labels", Object.entries(run.labels || {}).map(([k, v]) => h("span", { class: "chip" }, `${k}=${v}`))),
         fact("created", format_time(run.createTime)), fact("started", format_time(run.startTime)),
         fact("ended", format_time(run.endTime)),
-        fact("simulated", p.simTime !== undefined ? `${format_value(p.simTime)} s` : "–"),
+        run.kind === "sweep"
+          ? fact("points", p.simTime !== undefined ? format_value(p.simTime) : "–")
+          : fact("simulated", p.simTime !== undefined ? `${format_value(p.simTime)} s` : "–"),
         fact("progress", progress_cell(run)),
         run.state === "RUNNING" && seconds_of(p.eta) !== null ? fact("ETA", format_duration(seconds_of(p.eta))) : null),
       ...(err ? [h("div", { class: "error-box" }, `${run.error.status || ""} ${err}`)] : []),
@@ -170,9 +183,9 @@ export function run_view(root, id, params) {
     window.__fsdyn_plot_timing = { get_run: t_run - started, history: t_history - t_run, draw: t_drawn - t_history };
     window.__fsdyn_plot_ms = t_drawn - started;
     window.__fsdyn_plot_points = series.reduce((n, s) => n + s.t.length, 0);
-    const held = series.reduce((n, s) => n + s.t.length, 0);
-    const stored = (fresh.channels || []).filter((c) => chosen.has(c.name)).reduce((n, c) => n + Number(c.samples || 0), 0);
-    plot_note.textContent = names.length ? `${stored.toLocaleString()} samples stored · ${held.toLocaleString()} drawn` : "Pick channels to plot.";
+    held_at_load = series.filter((s) => s.run === id).reduce((n, s) => n + s.t.length, 0);
+    stored_at_load = (fresh.channels || []).filter((c) => chosen.has(c.name)).reduce((n, c) => n + Number(c.samples || 0), 0);
+    note();
     if (!TERMINAL.has(fresh.state) && names.length) {
       stop_stream = follow_results(id, Number(fresh.lastSeq || 0), names, {
         on_chunk: (c) => { if (c.channel) plot.append(`${id}/${c.channel}`, c.t || [], c.values || []); },
