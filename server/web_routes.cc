@@ -33,8 +33,12 @@ constexpr const char* kContentSecurityPolicy =
     "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' blob: data:; "
     "connect-src 'self'; frame-ancestors 'none'; base-uri 'none'; form-action 'none'";
 
+// A strong ETag of the compiled-in content (the build changes it, nothing else can).
 std::string etag_of(std::string_view content) {
-  return "\"" + std::to_string(std::hash<std::string_view>{}(content)) + "\"";
+  std::string etag(1, '"');
+  etag += std::to_string(std::hash<std::string_view>{}(content));
+  etag.push_back('"');
+  return etag;
 }
 
 }  // namespace
@@ -47,9 +51,8 @@ bool is_web_asset_path(std::string_view path) {
 
 void install_web_routes(httplib::Server& server) {
   for (const auto& a : kAssets) {
-    server.Get(a.path, [&a](const httplib::Request& req, httplib::Response& res) {
+    server.Get(a.path, [&a, etag = etag_of(a.content())](const httplib::Request& req, httplib::Response& res) {
       const std::string_view body = a.content();
-      const std::string etag = etag_of(body);
       res.set_header("Content-Security-Policy", kContentSecurityPolicy);
       res.set_header("X-Content-Type-Options", "nosniff");
       res.set_header("Referrer-Policy", "no-referrer");

@@ -16,6 +16,8 @@ import shutil
 import sys
 import tempfile
 import time
+import urllib.error
+import urllib.request
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python_client"))
 from fsdynd_server import Fsdynd  # noqa: E402
@@ -71,10 +73,16 @@ def main():
     try:
         status, body = server.http("GET", "/")
         check(status == 200 and b"/web/app.js" in body, "GET / serves the page without a token")
-        import urllib.request
         with urllib.request.urlopen(server.url + "/web/app.js") as r:
-            csp = r.headers.get("Content-Security-Policy", "")
-        check("script-src 'self'" in csp, f"the bundle carries a script-src 'self' CSP ({csp[:60]}...)")
+            csp, etag, ctype = r.headers.get("Content-Security-Policy", ""), r.headers.get("ETag"), r.headers.get("Content-Type")
+        check("script-src 'self'" in csp and ctype.startswith("text/javascript"),
+              f"the bundle is text/javascript with a script-src 'self' CSP ({csp[:60]}...)")
+        try:
+            urllib.request.urlopen(urllib.request.Request(server.url + "/web/app.js", headers={"If-None-Match": etag}))
+            revalidated = 200
+        except urllib.error.HTTPError as e:
+            revalidated = e.code
+        check(revalidated == 304, f"a browser's revalidation with the ETag gets 304 ({revalidated})")
         # Browsers ask for brotli; the gateway answers gzip (server/http_compression.h: brotli took 2.9 s).
         req = urllib.request.Request(server.url + "/v1/examples", headers={"Accept-Encoding": "gzip, deflate, br"})
         req.add_header("Authorization", "Bearer alice-token-0123456789")

@@ -115,7 +115,8 @@ export function follow_results(id, after_seq, channels, { on_chunk, on_end, on_e
         }
         if (!data) continue;
         const msg = JSON.parse(data);
-        if (event === "error") throw new ApiError(msg.error ? 500 : 500, msg);
+        // The stream's own error (docs/api.md "Errors"): its HTTP code decides whether to retry.
+        if (event === "error") throw new ApiError((msg.error && Number(msg.error.code)) || 500, msg);
         if (msg.seq !== undefined && Number(msg.seq) > last_seq) last_seq = Number(msg.seq);
         if (event === "end") {
           on_end && on_end(msg.run);

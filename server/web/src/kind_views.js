@@ -34,7 +34,7 @@ export function kind_view(box, run) {
       row.append(picture(`${base}/plot.svg?view=surface&width=${W}&height=${H}`, "free-surface profiles from the probes"));
     const walls = names.filter((n) => n.startsWith("h_"));
     if (walls.length)
-      row.append(picture(`${base}/plot.svg?channels=${walls.join(",")}&width=${W}&height=${H}&title=${encodeURIComponent("Wall heights")}`, "wall heights"));
+      row.append(picture(`${base}/plot.svg?channels=${encodeURIComponent(walls.join(","))}&width=${W}&height=${H}&title=${encodeURIComponent("Wall heights")}`, "wall heights"));
     const slices = h("div", {});
     box.append(h("h3", {}, "Volume fraction"), slices);
     get_json(`${base}/artifacts`).then((a) => {
