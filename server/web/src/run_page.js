@@ -161,7 +161,7 @@ export function run_view(root, id, params) {
     const units = new Map((fresh.channels || []).map((c) => [c.name, c.unit]));
     if (names.length) {
       for (const s of await read_history(id, names, { max_points }))
-        series.push({ key: `${id}/${s.channel}`, run: id, channel: s.channel, label: overlays.length ? `${id}: ${s.channel}` : s.channel, unit: s.unit || units.get(s.channel) || "", t: s.t || [], v: s.values || [] });
+        series.push({ key: `${id}/${s.channel}`, run: id, channel: s.channel, label: overlays.length ? `${run_label(fresh)}: ${s.channel}` : s.channel, unit: s.unit || units.get(s.channel) || "", t: s.t || [], v: s.values || [] });
       for (const other of overlays) {
         try {
           const o = await get_json(run_path(other));
@@ -169,7 +169,7 @@ export function run_view(root, id, params) {
           const common = names.filter((n) => have.has(n));
           if (!common.length) continue;
           for (const s of await read_history(other, common, { max_points }))
-            series.push({ key: `${other}/${s.channel}`, run: other, channel: s.channel, label: `${other}: ${s.channel}`, unit: s.unit || "", t: s.t || [], v: s.values || [] });
+            series.push({ key: `${other}/${s.channel}`, run: other, channel: s.channel, label: `${run_label(o)}: ${s.channel}`, unit: s.unit || "", t: s.t || [], v: s.values || [] });
         } catch (e) {
           show_error(new Error(`compare ${other}: ${e.message}`));
         }
@@ -215,7 +215,7 @@ export function run_view(root, id, params) {
     const rows = (run.summary || []).map((e) => {
       // proto3 JSON omits zeros: an entry without text is a number, 0 when absent.
       const v = e.text !== undefined && e.text !== "" ? e.text : format_value(e.number || 0);
-      return h("tr", {}, h("td", {}, e.key), h("td", { class: "num" }, v), h("td", { class: "muted" }, e.unit || ""));
+      return h("tr", {}, h("td", {}, e.key), h("td", { class: "val" }, v), h("td", { class: "muted" }, e.unit || ""));
     });
     clear(summary_box).append(h("h2", {}, "Summary"),
       rows.length ? h("table", { class: "summary" }, h("tbody", {}, rows)) : h("p", { class: "muted" }, "No summary yet (written when the run ends)."));
@@ -287,6 +287,12 @@ export function run_view(root, id, params) {
     if (stop_stream) stop_stream();
     plot.destroy();
   };
+}
+
+// A run's name in a legend: its title, shortened, else its id.
+function run_label(run) {
+  const t = (run.spec && run.spec.title) || "";
+  return t ? (t.length > 32 ? t.slice(0, 31) + "…" : t) : run.id;
 }
 
 function history_replace(hash) {

@@ -1,7 +1,7 @@
 // The runs list (#/runs): state, kind, title, labels, progress with ETA, creation time; filters by kind,
 // state and label (the server's ListRuns filter, docs/api.md "Filters"), a text search in the title (here,
 // over the runs the server lists: the API has no title filter), order, paging; refreshed every 2 s while the
-// tab is visible, so progress and states move live.
+// tab is visible, so progress and states move live. Ticked runs open together, overlaid on one plot.
 import { get_json } from "./api.js";
 import { h, clear, state_badge, progress_cell, format_time } from "./dom.js";
 
@@ -47,6 +47,16 @@ export function runs_view(root, params) {
   const text = (name, placeholder) =>
     h("input", { name, type: "search", placeholder, value: form[name], onchange: (e) => { form[name] = e.target.value.trim(); restart(); } });
 
+  const selected = new Set();  // run ids ticked for comparison (kept across refreshes)
+  const compare = h("button", { class: "primary", id: "compare-selected", disabled: true, onclick: () => {
+    const [first, ...rest] = [...selected];
+    location.hash = `#/run/${first}?compare=${rest.join(",")}`;
+  } }, "Compare");
+  const update_compare = () => {
+    compare.disabled = selected.size < 2;
+    compare.textContent = selected.size >= 2 ? `Compare ${selected.size} runs` : "Compare (tick 2+)";
+  };
+  update_compare();
   const status = h("span", { class: "muted", id: "runs-status" });
   const error = h("div", { class: "error-box", hidden: true });
   const tbody = h("tbody");
@@ -56,10 +66,10 @@ export function runs_view(root, params) {
   clear(root).append(
     h("div", { class: "toolbar" },
       select("kind", KINDS), select("state", STATES), text("label", "label  key=value"), text("q", "search titles"),
-      select("order", ORDERS), h("span", { class: "spacer" }), status, prev, next),
+      select("order", ORDERS), compare, h("span", { class: "spacer" }), status, prev, next),
     error,
     h("table", { class: "runs", id: "runs-table" },
-      h("thead", {}, h("tr", {}, ["state", "kind", "title", "labels", "progress", "created", "id"].map((c) => h("th", {}, c)))),
+      h("thead", {}, h("tr", {}, ["", "state", "kind", "title", "labels", "progress", "created", "id"].map((c) => h("th", {}, c)))),
       tbody),
   );
 
@@ -123,13 +133,23 @@ export function runs_view(root, params) {
     timer = setTimeout(load, document.hidden ? 10000 : 2000);
   }
 
+  let shown = "";
   function render(runs) {
+    // Rebuild the rows only when something shown changed (a refresh must not steal a click or a hover).
+    const signature = JSON.stringify(runs.map((r) => [r.id, r.state, r.progress, r.labels, r.spec && r.spec.title]));
+    if (signature === shown) return;
+    shown = signature;
     clear(tbody);
-    if (!runs.length) tbody.append(h("tr", {}, h("td", { colspan: 7, class: "empty" }, "No runs match. Submit one from the Submit tab.")));
+    if (!runs.length) tbody.append(h("tr", {}, h("td", { colspan: 8, class: "empty" }, "No runs match. Submit one from the Submit tab.")));
     for (const run of runs) {
       const labels = Object.entries(run.labels || {}).map(([k, v]) => h("span", { class: "chip" }, `${k}=${v}`));
       tbody.append(
         h("tr", { class: "run-row", dataset: { id: run.id }, onclick: () => (location.hash = `#/run/${run.id}`) },
+          h("td", { class: "pick", onclick: (e) => e.stopPropagation() },
+            h("input", { type: "checkbox", title: "compare", checked: selected.has(run.id), onchange: (e) => {
+              if (e.target.checked) selected.add(run.id); else selected.delete(run.id);
+              update_compare();
+            } })),
           h("td", {}, state_badge(run.state)),
           h("td", {}, h("span", { class: "kind" }, run.kind)),
           h("td", { class: "title" }, (run.spec && run.spec.title) || h("span", { class: "muted" }, "(untitled)")),
