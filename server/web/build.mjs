@@ -2,7 +2,8 @@
 // files fsdynd compiles in (server/CMakeLists.txt). The output depends only on src/, index.html and the
 // versions pinned in package-lock.json, so a rebuild is byte-identical (docs/web.md "Building the page").
 import * as esbuild from "esbuild";
-import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from "node:fs";
+import { createHash } from "node:crypto";
+import { copyFileSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 
 mkdirSync("dist", { recursive: true });
 await esbuild.build({
@@ -18,3 +19,8 @@ const css = readFileSync("node_modules/uplot/dist/uPlot.min.css", "utf8") + "\n"
 const out = await esbuild.transform(css, { loader: "css", minify: true });
 writeFileSync("dist/app.css", out.code);
 copyFileSync("index.html", "dist/index.html");
+// The inputs' SHA-256, so that a test (tests/web/bundle_test.py, no Node needed) sees a source changed without
+// `make web`.
+const inputs = ["build.mjs", "index.html", "package-lock.json", ...readdirSync("src").sort().map((f) => "src/" + f)];
+const sums = inputs.map((f) => createHash("sha256").update(readFileSync(f)).digest("hex") + "  " + f).join("\n");
+writeFileSync("dist/sources.sha256", sums + "\n");
