@@ -132,11 +132,13 @@ export class TimePlot {
     });
   }
 
-  // The aligned table uPlot draws: [x, y1, y2, ...], decimated to the plot's width.
-  data() {
+  // The aligned table uPlot draws: [x, y1, y2, ...], decimated to the plot's width. Within a zoomed `range`
+  // that the detail read covers, the detail's samples; elsewhere (panned beyond it, reset) the full series.
+  data(range = null) {
     const buckets = Math.ceil(this.width());
+    const detail = this.detail && range && range.min >= this.detail.t0 && range.max <= this.detail.t1 ? this.detail : null;
     const cols = this.series.map((s) => {
-      const d = this.detail && this.detail.series.get(s.key);
+      const d = detail && detail.series.get(s.key);
       return d ? decimate(d[0], d[1], buckets, 4 * buckets) : decimate(s.t, s.v, buckets, 4 * buckets);
     });
     if (!cols.length) return [[]];
@@ -151,7 +153,7 @@ export class TimePlot {
     if (!this.uplot) return;
     const t_start = performance.now();
     const keep = !reset && this.user_zoomed ? { min: this.uplot.scales.x.min, max: this.uplot.scales.x.max } : null;
-    this.uplot.setData(this.data(), !keep);
+    this.uplot.setData(this.data(keep), !keep);
     if (keep) this.uplot.setScale("x", keep);
     this.last_draw_ms = performance.now() - t_start;
     if (this.opts.on_redraw) this.opts.on_redraw(this);
