@@ -7,6 +7,7 @@ fsdynd with two users. Checks, each against what the API says:
   3. Submit slosh/broken_dam_80x20 from the Submit page; while it runs, the plot's sample count grows (the
      SSE stream); it ends SUCCEEDED (GetRun agrees) with every stored sample of the plotted channel in the
      plot, and the canvas is drawn: more than 300 pixels in the first series' colour (#1f6fd1), not just axes.
+     A wheel zoom on the plot re-reads the zoomed range (ReadTimeHistory with t0, t1).
   4. A bad spec (pendulum length -1) shows the server's violation `rig.pendulum.length` beside its line.
 Screenshots of each page go to OUT_DIR (paths printed).
 Usage: web_test.py FSDYND OUT_DIR. Exit 0 pass, 1 fail, 77 skip (no chromium/chromedriver/selenium).
@@ -143,6 +144,18 @@ def main():
                 break
             time.sleep(0.25)
         check(blue > 300, f"the plot canvas is drawn ({blue} pixels of the first series' colour)")
+        # Zoom with the wheel: the zoomed range is re-read from the server (ReadTimeHistory t0/t1).
+        d.execute_script("""const o = document.querySelector('#plot .u-over'); const r = o.getBoundingClientRect();
+          for (let k = 0; k < 3; ++k) o.dispatchEvent(new WheelEvent('wheel', {deltaY: -100, clientX: r.left + r.width / 2,
+            clientY: r.top + r.height / 2, bubbles: true, cancelable: true}));""")
+        reads = []
+        for _ in range(40):
+            reads = d.execute_script("return performance.getEntriesByType('resource').map(e => e.name)"
+                                     ".filter(n => n.includes('/history?') && n.includes('t0='))")
+            if reads:
+                break
+            time.sleep(0.1)
+        check(len(reads) > 0, f"a wheel zoom re-reads its range from the server ({reads[:1]})")
         time.sleep(0.5)
         shot(d, "run")
 

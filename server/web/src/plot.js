@@ -76,7 +76,13 @@ export class TimePlot {
     if (!this.series.length) return;
     const units = this.units();
     const scale_of = (u) => "y_" + (units.indexOf(u) < 2 ? units.indexOf(u) : 1);
-    const axis_label = (k) => units.filter((_, i) => (k === 0 ? i === 0 : i >= 1)).map((u) => `[${u || "-"}]`).join(" ");
+    // "h_inside.outboard [m]" when one channel (of any number of runs) has the axis, else its units.
+    const axis_label = (k) => {
+      const mine = units.filter((_, i) => (k === 0 ? i === 0 : i >= 1));
+      const names = [...new Set(this.series.filter((s) => mine.includes(s.unit)).map((s) => s.channel || s.label))];
+      const unit_text = mine.map((u) => `[${u || "-"}]`).join(" ");
+      return names.length === 1 ? `${names[0]} ${unit_text}` : unit_text;
+    };
     const self = this;
     const x_label = typeof this.opts.x_label === "function" ? this.opts.x_label() : this.opts.x_label || "t [s]";
     const axes = [
