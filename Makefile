@@ -23,7 +23,7 @@ DEB_PACKAGES := build-essential cmake pkg-config \
   python3 python3-grpcio python3-protobuf \
   calculix-ccx \
   libcairo2-dev libhdf5-dev hdf5-tools \
-  chromium chromium-driver python3-selenium python3-numpy python3-venv python3-matplotlib
+  chromium chromium-driver python3-selenium python3-numpy python3-venv python3-setuptools python3-wheel python3-matplotlib
 
 # Only `make fuzz` needs these (libFuzzer ships with clang's runtime libraries), so `make test` does not.
 FUZZ_PACKAGES := clang libclang-rt-dev
