@@ -2,6 +2,10 @@
 
 #include <cstring>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 namespace fsdyn::storage::detail {
 namespace {
 
@@ -25,6 +29,17 @@ bool get_u32le(std::string_view* in, uint32_t* v) {
 }
 
 }  // namespace
+
+void reserve_large(std::vector<double>* out, size_t n) {
+  out->reserve(out->size() + n);
+#ifdef __linux__
+  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
+  const auto begin = reinterpret_cast<uintptr_t>(out->data() + out->size());
+  const auto end = reinterpret_cast<uintptr_t>(out->data() + out->capacity());
+  const uintptr_t a = (begin + kHuge - 1) & ~(kHuge - 1), b = end & ~(kHuge - 1);
+  if (b > a) madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
+#endif
+}
 
 void pack_f64le(const double* values, size_t n, std::string* out) {
   size_t start = out->size();

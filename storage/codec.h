@@ -23,6 +23,12 @@ constexpr bool host_is_packed_f64le() { return std::endian::native == std::endia
 // Decodes 8*n bytes into n doubles appended to out; false (out untouched) when bytes.size() is not 8*n.
 bool unpack_f64le(std::string_view bytes, size_t n, std::vector<double>* out);
 
+// Reserves room for n more doubles in *out. A large read (1 M samples = 8 MB per vector) is dominated by
+// first-touch page faults of the fresh buffer, which are expensive under virtualization; on Linux the
+// buffer's 2 MiB-aligned interior is asked for as transparent huge pages ("madvise" mode), turning ~2000
+// faults per 8 MB into ~4. Advisory: a failure changes nothing.
+void reserve_large(std::vector<double>* out, size_t n);
+
 std::string encode_string_map(const std::map<std::string, std::string>& m);
 // nullopt when the bytes are not a well-formed encoding.
 std::optional<std::map<std::string, std::string>> decode_string_map(std::string_view bytes);

@@ -32,6 +32,11 @@ Status status_of(const std::string& sqlstate, std::string message) {
 
 }  // namespace
 
+struct PgConn::CallArrays {
+  std::vector<const char*> values;
+  std::vector<int> lengths, formats;
+};
+
 Status to_status(const PgError& e, const std::string& what) {
   Status s = e.status();
   s.message = what + ": " + s.message;
@@ -151,44 +156,73 @@ PgResult PgConn::check(PGresult* r, const std::string& sql) {
   throw PgError(status_of(sqlstate, message + " [in: " + head + "...]"), sqlstate);
 }
 
-namespace {
-struct CallArrays {
-  std::vector<const char*> values;
-  std::vector<int> lengths, formats;
-};
-}  // namespace
 
-PgResult PgConn::exec(const std::string& sql, const PgParams& params) {
+const std::string& PgConn::prepare(const std::string& sql) {
   auto it = prepared_.find(sql);
   if (it == prepared_.end()) {
-    std::string name = "s" + std::to_string(prepared_.size());
+    std::string name("s");
+    name += std::to_string(prepared_.size());
     check(PQprepare(c_, name.c_str(), sql.c_str(), 0, nullptr), sql);
     it = prepared_.emplace(sql, std::move(name)).first;
   }
-  CallArrays a;
-  for (const auto& e : params.entries_) {
-    a.values.push_back(e.is_null ? nullptr : (e.binary ? e.external : e.owned.c_str()));
-    a.lengths.push_back(e.length);
-    a.formats.push_back(e.binary ? 1 : 0);
-  }
-  return check(PQexecPrepared(c_, it->second.c_str(), params.size(), a.values.data(), a.lengths.data(),
-                              a.formats.data(), /*resultFormat=*/1),
+  return it->second;
+}
+
+PgResult PgConn::exec(const std::string& sql, const PgParams& params) {
+  const std::string& name = prepare(sql);
+  CallArrays a = arrays_of(params);
+  return check(PQexecPrepared(c_, name.c_str(), params.size(), a.values.data(), a.lengths.data(), a.formats.data(),
+                              /*resultFormat=*/1),
                sql);
 }
 
-PgResult PgConn::exec_once(const std::string& sql, const PgParams& params) {
-  CallArrays a;
-  for (const auto& e : params.entries_) {
-    a.values.push_back(e.is_null ? nullptr : (e.binary ? e.external : e.owned.c_str()));
-    a.lengths.push_back(e.length);
-    a.formats.push_back(e.binary ? 1 : 0);
+void PgConn::exec_each(const std::string& sql, const PgParams& params,
+                       const std::function<void(const PgResult&)>& on_row) {
+  const std::string& name = prepare(sql);
+  CallArrays a = arrays_of(params);
+  if (!PQsendQueryPrepared(c_, name.c_str(), params.size(), a.values.data(), a.lengths.data(), a.formats.data(), 1)) {
+    check(nullptr, sql);
   }
+  PQsetSingleRowMode(c_);
+  // Every result must be read before the connection can run anything else, whatever happens on the way.
+  std::exception_ptr failure;
+  while (PGresult* r = PQgetResult(c_)) {
+    if (failure) {
+      PQclear(r);
+      continue;
+    }
+    try {
+      if (PQresultStatus(r) == PGRES_SINGLE_TUPLE) {
+        PgResult row(r);
+        on_row(row);
+      } else {
+        check(r, sql);  // PGRES_TUPLES_OK (the end) or an error, which throws
+      }
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+PgResult PgConn::exec_once(const std::string& sql, const PgParams& params) {
+  CallArrays a = arrays_of(params);
   return check(PQexecParams(c_, sql.c_str(), params.size(), nullptr, a.values.data(), a.lengths.data(),
                             a.formats.data(), 1),
                sql);
 }
 
 void PgConn::exec_script(const std::string& sql) { check(PQexec(c_, sql.c_str()), sql); }
+
+PgConn::CallArrays PgConn::arrays_of(const PgParams& params) {
+  CallArrays a;
+  for (const auto& e : params.entries_) {
+    a.values.push_back(e.is_null ? nullptr : (e.binary ? e.external : e.owned.c_str()));
+    a.lengths.push_back(e.length);
+    a.formats.push_back(e.binary ? 1 : 0);
+  }
+  return a;
+}
 
 PgTransaction::~PgTransaction() {
   if (!done_ && PQstatus(c_.raw()) == CONNECTION_OK) PQclear(PQexec(c_.raw(), "ROLLBACK"));

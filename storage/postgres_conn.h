@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -93,6 +94,11 @@ class PgConn {
 
   // Runs sql (prepared once per connection and cached by its text) with params; throws on error.
   PgResult exec(const std::string& sql, const PgParams& params = {});
+  // Runs sql (prepared, as exec) in libpq's single-row mode: on_row gets each row as it arrives, as a
+  // one-row result, so a large answer (a 1 M-sample read is 16 MB of blobs) is never all in memory, and the
+  // row buffers are reused from the heap instead of faulting in fresh pages. Throws as exec does, after
+  // draining the connection (also when on_row throws).
+  void exec_each(const std::string& sql, const PgParams& params, const std::function<void(const PgResult&)>& on_row);
   // Runs sql without preparing it (statements whose text varies, e.g. list_runs filters).
   PgResult exec_once(const std::string& sql, const PgParams& params = {});
   // Runs one or more statements with no parameters (migrations, BEGIN/COMMIT).
@@ -102,6 +108,9 @@ class PgConn {
 
  private:
   PgResult check(PGresult* r, const std::string& sql);
+  const std::string& prepare(const std::string& sql);  // the cached statement name
+  struct CallArrays;                                     // libpq's parallel parameter arrays
+  static CallArrays arrays_of(const PgParams& params);
   PGconn* c_ = nullptr;
   std::unordered_map<std::string, std::string> prepared_;  // sql -> statement name
 };

@@ -10,42 +10,84 @@
 namespace fsdyn::storage::detail {
 namespace {
 
-// Inserts one chunk batch: its seq numbers come from the UPDATE of runs.last_seq, which matches only while
-// the batch's writer is the run's current one (writer_generation) and the run is RUNNING or CANCELLING, so a
-// retired writer's chunks are dropped, and seq numbers stay strictly increasing across front-ends.
+void put_be32(std::string* out, uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out->push_back(static_cast<char>((v >> shift) & 0xff));
+}
+
+// A one-dimensional bytea[] in PostgreSQL's binary array format (ndim, has-null flag, element type oid, then
+// the dimension and lower bound, then each element as its length and bytes; all integers big-endian).
+std::string bytea_array(const std::vector<std::pair<const void*, size_t>>& items) {
+  constexpr uint32_t kByteaOid = 17;
+  std::string out;
+  size_t total = 20;
+  for (const auto& [p, n] : items) total += 4 + n;
+  out.reserve(total);
+  put_be32(&out, 1);
+  put_be32(&out, 0);
+  put_be32(&out, kByteaOid);
+  put_be32(&out, static_cast<uint32_t>(items.size()));
+  put_be32(&out, 1);
+  for (const auto& [p, n] : items) {
+    put_be32(&out, static_cast<uint32_t>(n));
+    out.append(static_cast<const char*>(p), n);
+  }
+  return out;
+}
+
+// Inserts one chunk batch in one statement (one round trip however many channels). Its seq numbers come
+// from the UPDATE of runs.last_seq, which matches only while the batch's writer is the run's current one
+// (writer_generation) and the run is RUNNING or CANCELLING: a retired writer's chunks are dropped, and seq
+// numbers stay strictly increasing across front-ends. The value arrays travel as one binary bytea[]. (Every
+// data-modifying CTE runs whether or not the final SELECT reads it.)
+constexpr const char* kInsertChunks = R"sql(
+WITH s AS (
+  UPDATE runs SET last_seq = last_seq + $3::bigint
+  WHERE id = $1 AND writer_generation = $2::bigint AND state IN (2, 3)
+  RETURNING last_seq - $3::bigint AS base),
+ins AS (
+  INSERT INTO chunks(run_id, seq, channel_index, samples, t_begin, t_end, t, v)
+  SELECT $1, s.base + c.k, (c.k - 1)::integer, $4::integer, $5::float8, $6::float8, $7::bytea, c.v
+  FROM s, unnest($8::bytea[]) WITH ORDINALITY AS c(v, k)
+  RETURNING 1),
+ch AS (
+  UPDATE channels SET samples = samples + $4::integer WHERE run_id = $1 AND EXISTS (SELECT 1 FROM s) RETURNING 1)
+SELECT count(*) FROM ins
+)sql";
+
 Status insert_chunk_batch(PgConn& c, const ChunkBatch& b, std::set<std::string>* touched) {
   if (b.t.empty()) return Status::Ok();
-  const auto n = static_cast<int64_t>(b.t.size());
-  const auto channels = static_cast<int64_t>(b.v.size());
-  PgResult r = c.exec(
-      "UPDATE runs SET last_seq = last_seq + $3::bigint WHERE id = $1 AND writer_generation = $2::bigint "
-      "AND state IN (2, 3) RETURNING last_seq",
-      PgParams().text(b.run_id).i64(static_cast<int64_t>(b.generation)).i64(channels));
-  if (r.rows() == 0) return Status::Ok();  // a retired writer: dropped
-  const int64_t first_seq = r.i64(0, 0) - channels + 1;
+  const size_t n = b.t.size();
   // NaN bounds become open ones, as in SQLite (write_ops.cc), so that range reads still find the chunk.
   const double t_begin = std::isnan(b.t.front()) ? -std::numeric_limits<double>::infinity() : b.t.front();
   const double t_end = std::isnan(b.t.back()) ? std::numeric_limits<double>::infinity() : b.t.back();
-  std::string t_packed, v_packed;
+  std::string t_packed;
+  std::vector<std::string> v_packed;
   const void* t_bytes = b.t.data();
+  std::vector<std::pair<const void*, size_t>> values;
   if constexpr (!host_is_packed_f64le()) {
-    pack_f64le(b.t.data(), b.t.size(), &t_packed);
+    pack_f64le(b.t.data(), n, &t_packed);
     t_bytes = t_packed.data();
+    v_packed.resize(b.v.size());
   }
-  for (int64_t ch = 0; ch < channels; ++ch) {
-    const void* v_bytes = b.v[static_cast<size_t>(ch)].data();
+  for (size_t ch = 0; ch < b.v.size(); ++ch) {
+    const void* v_bytes = b.v[ch].data();
     if constexpr (!host_is_packed_f64le()) {
-      v_packed.clear();
-      pack_f64le(b.v[static_cast<size_t>(ch)].data(), b.t.size(), &v_packed);
-      v_bytes = v_packed.data();
+      pack_f64le(b.v[ch].data(), n, &v_packed[ch]);
+      v_bytes = v_packed[ch].data();
     }
-    c.exec("INSERT INTO chunks(run_id, seq, channel_index, samples, t_begin, t_end, t, v) "
-           "VALUES($1, $2::bigint, $3::integer, $4::integer, $5::float8, $6::float8, $7, $8)",
-           PgParams().text(b.run_id).i64(first_seq + ch).i64(ch).i64(n).f64(t_begin).f64(t_end)
-               .bytes(t_bytes, 8 * b.t.size()).bytes(v_bytes, 8 * b.t.size()));
+    values.emplace_back(v_bytes, 8 * n);
   }
-  c.exec("UPDATE channels SET samples = samples + $2::bigint WHERE run_id = $1", PgParams().text(b.run_id).i64(n));
-  touched->insert(b.run_id);
+  const std::string array = bytea_array(values);
+  PgResult r = c.exec(kInsertChunks, PgParams()
+                                         .text(b.run_id)
+                                         .i64(static_cast<int64_t>(b.generation))
+                                         .i64(static_cast<int64_t>(b.v.size()))
+                                         .i64(static_cast<int64_t>(n))
+                                         .f64(t_begin)
+                                         .f64(t_end)
+                                         .bytes(t_bytes, 8 * n)
+                                         .bytes(array));
+  if (r.i64(0, 0) > 0) touched->insert(b.run_id);  // 0: a retired writer's batch, dropped
   return Status::Ok();
 }
 

@@ -453,45 +453,50 @@ Status PgStore::read_series(const std::string& id, int channel_index, double t0,
     auto c = pool_.lease();
     // A channel's chunks hold increasing, non-overlapping time ranges, so those overlapping [t0, t1] are the
     // last one starting before t0 plus those starting in [t0, t1]: one range scan on chunks_time.
-    PgResult r = c->exec(
-        "SELECT seq, samples, t_end, t, v, t_begin FROM chunks WHERE run_id = $1 AND channel_index = $2::integer "
-        "AND t_begin >= coalesce((SELECT max(t_begin) FROM chunks WHERE run_id = $1 AND channel_index = $2::integer "
-        "AND t_begin < $3::float8), $3::float8) AND t_begin <= $4::float8 ORDER BY t_begin, seq",
-        PgParams().text(id).i64(channel_index).f64(t0).f64(t1));
-    if (r.rows() == 0) {
-      PgResult e = c->exec(
-          "SELECT (SELECT count(*) FROM runs WHERE id = $1), "
-          "(SELECT count(*) FROM channels WHERE run_id = $1 AND channel_index = $2::integer)",
-          PgParams().text(id).i64(channel_index));
-      if (e.i64(0, 0) == 0) return not_found(id);
-      if (e.i64(0, 1) == 0) return Status::NotFound("run " + id + " has no channel index " + std::to_string(channel_index));
-      return Status::Ok();
-    }
-    size_t total = 0;
-    for (int i = 0; i < r.rows(); ++i) total += static_cast<size_t>(r.i64(i, 1));
-    t->reserve(total);
-    v->reserve(total);
+    const std::string window =
+        " FROM chunks WHERE run_id = $1 AND channel_index = $2::integer AND t_begin >= coalesce((SELECT max(t_begin) "
+        "FROM chunks WHERE run_id = $1 AND channel_index = $2::integer AND t_begin < $3::float8), $3::float8) "
+        "AND t_begin <= $4::float8";
+    const PgParams params = PgParams().text(id).i64(channel_index).f64(t0).f64(t1);
+    // Existence, and the samples in the window: the output is reserved once (growing it costs twice the
+    // memory traffic and, on a VM where a page fault is expensive, most of the read time).
+    PgResult head = c->exec("SELECT (SELECT count(*) FROM runs WHERE id = $1), (SELECT count(*) FROM channels WHERE "
+                            "run_id = $1 AND channel_index = $2::integer), (SELECT coalesce(sum(samples), 0)::bigint" +
+                                window + ")",
+                            params);
+    if (head.i64(0, 0) == 0) return not_found(id);
+    if (head.i64(0, 1) == 0) return Status::NotFound("run " + id + " has no channel index " + std::to_string(channel_index));
+    reserve_large(t, static_cast<size_t>(head.i64(0, 2)));
+    reserve_large(v, static_cast<size_t>(head.i64(0, 2)));
     std::vector<double> ct;
-    for (int i = 0; i < r.rows(); ++i) {
-      const double t_end = r.f64(i, 2);
-      if (t_end < t0) continue;  // the chunk before t0 may end before it
-      const auto n = static_cast<size_t>(r.i64(i, 1));
-      std::string_view tb = r.bytes(i, 3), vb = r.bytes(i, 4);
-      if (tb.size() != 8 * n || vb.size() != 8 * n) {
-        t->clear();
-        v->clear();
-        return Status::DataLoss("run " + id + ": chunk seq " + std::to_string(r.i64(i, 0)) +
-                                " has blobs that do not hold " + std::to_string(n) + " float64 samples");
-      }
-      size_t a = 0, b = n;
-      if (r.f64(i, 5) < t0 || t_end > t1) {
-        ct.clear();
-        unpack_f64le(tb, n, &ct);
-        a = static_cast<size_t>(std::lower_bound(ct.begin(), ct.end(), t0) - ct.begin());
-        b = static_cast<size_t>(std::upper_bound(ct.begin() + static_cast<std::ptrdiff_t>(a), ct.end(), t1) - ct.begin());
-      }
-      unpack_f64le(tb.substr(8 * a, 8 * (b - a)), b - a, t);
-      unpack_f64le(vb.substr(8 * a, 8 * (b - a)), b - a, v);
+    Status bad;
+    // Row by row (single-row mode): one chunk's blobs in memory at a time, decoded straight into the output.
+    c->exec_each("SELECT seq, samples, t_end, t, v, t_begin" + window + " ORDER BY t_begin, seq", params,
+                 [&](const PgResult& r) {
+                   const double t_end = r.f64(0, 2);
+                   if (!bad.ok() || t_end < t0) return;  // the chunk before t0 may end before it
+                   const auto n = static_cast<size_t>(r.i64(0, 1));
+                   std::string_view tb = r.bytes(0, 3), vb = r.bytes(0, 4);
+                   if (tb.size() != 8 * n || vb.size() != 8 * n) {
+                     bad = Status::DataLoss("run " + id + ": chunk seq " + std::to_string(r.i64(0, 0)) +
+                                            " has blobs that do not hold " + std::to_string(n) + " float64 samples");
+                     return;
+                   }
+                   size_t a = 0, b = n;
+                   if (r.f64(0, 5) < t0 || t_end > t1) {
+                     ct.clear();
+                     unpack_f64le(tb, n, &ct);
+                     a = static_cast<size_t>(std::lower_bound(ct.begin(), ct.end(), t0) - ct.begin());
+                     b = static_cast<size_t>(std::upper_bound(ct.begin() + static_cast<std::ptrdiff_t>(a), ct.end(), t1) -
+                                             ct.begin());
+                   }
+                   unpack_f64le(tb.substr(8 * a, 8 * (b - a)), b - a, t);
+                   unpack_f64le(vb.substr(8 * a, 8 * (b - a)), b - a, v);
+                 });
+    if (!bad.ok()) {
+      t->clear();
+      v->clear();
+      return bad;
     }
   } catch (const PgError& e) {
     t->clear();

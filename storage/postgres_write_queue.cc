@@ -92,16 +92,20 @@ void PgWriteQueue::run_batch(std::vector<PgWriteOp>* ops) {
   std::vector<Status> results(ops->size());
   try {
     if (!conn_ || !conn_->healthy()) conn_ = std::make_unique<PgConn>(conninfo_);
-    PgTransaction txn(*conn_);
+    // BEGIN and the first savepoint, then between operations the end of one savepoint and the start of the
+    // next, each pair in one round trip (simple-query strings of two or three statements).
+    PgTransaction txn(*conn_, "BEGIN; SAVEPOINT op");
     std::set<std::string> touched;
     for (size_t i = 0; i < ops->size(); ++i) {
-      conn_->exec_script("SAVEPOINT op");
       try {
         results[i] = (*ops)[i].apply(*conn_, &touched);
       } catch (const PgError& e) {
         results[i] = to_status(e, "background write");
       }
-      conn_->exec_script(results[i].ok() ? "RELEASE SAVEPOINT op" : "ROLLBACK TO SAVEPOINT op");
+      const bool last = i + 1 == ops->size();
+      std::string next = results[i].ok() ? "RELEASE SAVEPOINT op" : "ROLLBACK TO SAVEPOINT op; RELEASE SAVEPOINT op";
+      if (!last) next += "; SAVEPOINT op";
+      conn_->exec_script(next);
     }
     for (const auto& id : touched) pg_notify_change(*conn_, id);
     txn.commit();

@@ -5,10 +5,6 @@
 #include <cstdio>
 #include <variant>
 
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
-
 #include "storage/codec.h"
 #include "storage/migrations.h"
 #include "storage/run_rows.h"
@@ -50,20 +46,6 @@ std::string check_result(Db& db, const char* pragma) {
     out += s.text(0);
   }
   return out;
-}
-
-// Reserves room for n doubles. A large read (1 M samples = 8 MB per vector) is dominated by first-touch page
-// faults of the fresh buffer, which are expensive under virtualization; asking for transparent huge pages on
-// the buffer's 2 MiB-aligned interior turns ~2000 faults per 8 MB into ~4 (Linux, THP in "madvise" mode).
-void reserve_large(std::vector<double>* out, size_t n) {
-  out->reserve(out->size() + n);
-#ifdef __linux__
-  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
-  const auto begin = reinterpret_cast<uintptr_t>(out->data() + out->size());
-  const auto end = reinterpret_cast<uintptr_t>(out->data() + out->capacity());
-  const uintptr_t a = (begin + kHuge - 1) & ~(kHuge - 1), b = end & ~(kHuge - 1);
-  if (b > a) madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);  // advisory: failure changes nothing
-#endif
 }
 
 using Param = std::variant<int64_t, std::string>;

@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <dirent.h>
+#include <malloc.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -148,6 +149,9 @@ std::string read_line(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As fsdynd does at start-up (server/main.cc): freed read buffers stay in the process instead of being
+  // trimmed back to the kernel and faulted in again by the next read (docs/storage.md "Figures").
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   int64_t rows = 1'000'000;
   int channels = 2;
   std::string pg_url = std::getenv("FSDYN_BENCH_PG_URL") ? std::getenv("FSDYN_BENCH_PG_URL") : "";
