@@ -21,7 +21,8 @@ DEB_PACKAGES := build-essential cmake pkg-config \
   libgtest-dev libgmock-dev libbenchmark-dev libssl-dev openssl \
   python3 python3-grpcio python3-protobuf \
   calculix-ccx \
-  libcairo2-dev libhdf5-dev hdf5-tools
+  libcairo2-dev libhdf5-dev hdf5-tools \
+  postgresql-15 libpq-dev
 
 # Only `make fuzz` needs these (libFuzzer ships with clang's runtime libraries), so `make test` does not.
 FUZZ_PACKAGES := clang libclang-rt-dev
