@@ -234,13 +234,16 @@ int run_batch_worker(const WorkerOptions& o) {
     say(o, "point " + std::to_string(o.point) + " is outside the sweep's " + std::to_string(points) + " points");
     return 1;
   }
-  if (g_worker_signal.load() != 0 || run.state == storage::RunState::kCancelling) return 0;
-  const std::string row = jobs::evaluate_sweep_point(spec, o.point);
   int64_t stored = 0;
-  st = store->put_sweep_point(run.id, o.point, row, &stored);
-  if (!st.ok()) {
-    say(o, "point " + std::to_string(o.point) + " not stored: " + st.message);
-    return st.code == storage::Status::Code::kFailedPrecondition ? 0 : 1;
+  const int64_t last = std::min(points, o.point + std::max<int64_t>(1, o.points));
+  for (int64_t point = o.point; point < last; ++point) {
+    if (g_worker_signal.load() != 0 || run.state == storage::RunState::kCancelling) return 0;
+    const std::string row = jobs::evaluate_sweep_point(spec, point);
+    st = store->put_sweep_point(run.id, point, row, &stored);
+    if (!st.ok()) {
+      say(o, "point " + std::to_string(point) + " not stored: " + st.message);
+      return st.code == storage::Status::Code::kFailedPrecondition ? 0 : 1;
+    }
   }
   storage::Progress p;
   p.sim_time = static_cast<double>(stored);

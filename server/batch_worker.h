@@ -23,7 +23,8 @@ struct WorkerOptions {
   std::string job;            // the Slurm job id (SLURM_ARRAY_JOB_ID or SLURM_JOB_ID)
   std::string artifact_dir;   // the run's folder; empty = none
   bool array_task = false;    // a task of a sweep's job array
-  int64_t point = 0;          // array task: the sweep point (point offset + SLURM_ARRAY_TASK_ID)
+  int64_t point = 0;          // array task: its first sweep point (point offset + task id x points per task)
+  int64_t points = 1;         // array task: how many points from there (fewer at the sweep's end)
   int64_t wall_time_ms = 0;   // the limit fsdynd resolved; 0 = the run's own, else 1 h
 };
 

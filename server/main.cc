@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   app.add_option("--slurm-worker", cfg.slurm.worker, "--executor slurm: fsdyn-worker path on the nodes (default: next to fsdynd)");
   app.add_option("--slurm-log-dir", cfg.slurm.log_dir, "--executor slurm: folder of the jobs' output files (default: next to the database)");
   app.add_option("--slurm-max-array-size", cfg.slurm.max_array_size, "--executor slurm: tasks per job array (default: the cluster's MaxArraySize)")->check(CLI::NonNegativeNumber);
+  app.add_option("--slurm-points-per-task", cfg.slurm.points_per_task, "--executor slurm: sweep points per job array task")->capture_default_str()->check(CLI::Range(int64_t{1}, int64_t{1000000}));
   app.add_option("--slurm-max-attempts", cfg.slurm.max_attempts, "--executor slurm: attempts of a run before it fails TOO_MANY_ATTEMPTS")->capture_default_str()->check(CLI::Range(1, 100));
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "debug, info, warn or error")->capture_default_str();

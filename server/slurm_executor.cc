@@ -214,10 +214,12 @@ void SlurmExecutor::submit(const storage::RunRecord& run) {
   if (spec.has_sweep()) {
 #ifdef FSDYN_HAVE_RIG
     const int64_t points = jobs::sweep_point_count(spec);
-    for (const ArrayChunk& c : split_array(points, config_.max_array_size)) {
+    const int64_t per_task = std::max<int64_t>(1, slurm_.points_per_task);
+    for (const ArrayChunk& c : split_array((points + per_task - 1) / per_task, config_.max_array_size)) {
       BatchJobRequest r = req;
       r.array_tasks = c.tasks;
-      r.point_offset = c.offset;
+      r.point_offset = c.offset * per_task;
+      r.points_per_task = per_task;
       r.memory_bytes = 0;  // one point: the worker's own footprint
       requests.push_back(r);
     }

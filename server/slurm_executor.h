@@ -36,6 +36,7 @@ struct SlurmOptions {
   int64_t max_array_size = 0;      // tasks per job array; 0 = the cluster's MaxArraySize
   int max_attempts = 3;            // a run requeued this often ends FAILED TOO_MANY_ATTEMPTS
   int signal_seconds = 60;         // --signal=B:USR1@S
+  int64_t points_per_task = 1;     // sweep points per array task (1: one point per task)
 };
 
 // CPUs (--cpus-per-task) and MPI ranks a run asks for. Ranks: RunSpec has no rank count yet (no MPI

@@ -35,6 +35,8 @@ std::string batch_job_command(const BatchJobRequest& r) {
   if (!r.artifact_dir.empty()) words.insert(words.end(), {"--artifact-dir", shell_quote(r.artifact_dir)});
   words.insert(words.end(), {"--wall-time", std::to_string((std::max<int64_t>(r.wall_time_ms, 1) + 999) / 1000)});
   if (r.array_tasks > 0) words.insert(words.end(), {"--point-offset", std::to_string(r.point_offset)});
+  if (r.array_tasks > 0 && r.points_per_task > 1)
+    words.insert(words.end(), {"--points-per-task", std::to_string(r.points_per_task)});
   words.push_back(shell_quote(r.run_id));
   std::string cmd;
   for (const auto& w : words) {

@@ -28,9 +28,11 @@ struct BatchJobRequest {
   double memory_bytes = 0;        // estimate of the solver's peak
   int ranks = 1;                  // > 1: the worker is started by `srun -n ranks` (MPI hook, docs/operations.md)
   int signal_seconds = 60;        // --signal lead time before the time limit
-  // Arrays (sweeps): tasks 0..array_tasks-1 of this job evaluate points point_offset + task id. 0 = no array.
+  // Arrays (sweeps): task k of this job (0 <= k < array_tasks) evaluates points point_offset + k *
+  // points_per_task onwards, points_per_task of them (fewer at the sweep's end). 0 tasks = no array.
   int64_t array_tasks = 0;
   int64_t point_offset = 0;
+  int64_t points_per_task = 1;
 };
 
 // Minutes for --time: the wall-time limit rounded up, plus one.

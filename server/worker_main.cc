@@ -1,6 +1,6 @@
 // fsdyn-worker: runs one run of the store on a cluster node, as the batch job fsdynd --executor slurm
 // submitted for it (server/batch_worker.h; docs/operations.md "Cluster").
-//   fsdyn-worker --db PATH [--artifact-dir DIR] [--point-offset N] [--wall-time S] [--job ID] RUN_ID
+//   fsdyn-worker --db PATH [--artifact-dir DIR] [--point-offset N [--points-per-task K]] [--wall-time S] [--job ID] RUN_ID
 // The job id comes from Slurm's environment (SLURM_ARRAY_JOB_ID, else SLURM_JOB_ID) unless --job is given;
 // in a job array the sweep point is --point-offset + SLURM_ARRAY_TASK_ID.
 #include <csignal>
@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   app.add_option("--db", o.db_path, "The database fsdynd uses (as this node sees it)")->required();
   app.add_option("--artifact-dir", o.artifact_dir, "The run's folder for field files");
   app.add_option("--point-offset", point_offset, "Job array task: the sweep point of task 0")->check(CLI::NonNegativeNumber);
+  int64_t points_per_task = 1;
+  app.add_option("--points-per-task", points_per_task, "Job array task: sweep points per task")->check(CLI::PositiveNumber);
   app.add_option("--job", o.job, "The batch job id (default: from Slurm's environment)");
   app.add_option("--wall-time", wall_time, "The run's wall-time limit as fsdynd resolved it, s (default: the run's own, or 1 h)")->check(CLI::NonNegativeNumber);
   app.add_option("run_id", o.run_id, "The run")->required();
@@ -45,7 +47,8 @@ int main(int argc, char** argv) {
       return 2;
     }
     o.array_task = true;
-    o.point = point_offset + std::stoll(task);
+    o.point = point_offset + std::stoll(task) * points_per_task;
+    o.points = points_per_task;
   }
   o.wall_time_ms = static_cast<int64_t>(wall_time * 1000);
   std::signal(SIGTERM, on_stop_signal);

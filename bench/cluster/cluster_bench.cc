@@ -2,6 +2,7 @@
 //   1. A 1,000-point stability sweep (rig/sweep_s1_ixx_iyy cut to 100 x 10): time from CreateRun to SUCCEEDED
 //      on the local executor (2 worker threads, the sweep's own threads) and as one Slurm job array (one
 //      point per task); ratio Slurm / local.
+//      The same with --slurm-points-per-task 50 (20 tasks).
 //   2. Submit-to-RUNNING latency: start_time - create_time of 10 small rig runs (server timestamps: the
 //      worker's start under Slurm, the claim on the local executor), one after another; median and max,
 //      ratio to the local executor's median.
@@ -83,6 +84,14 @@ int main() {
                "({:.1f} ms per point; ratio to local {:.0f})\n",
                t_slurm, 1000 * t_slurm / 1000, t_slurm / t_local);
 
+    {
+      // The same sweep with 50 points per array task: 20 tasks.
+      BenchServer chunked(2, {"--executor", "slurm", "--poll-interval", "0.2", "--slurm-points-per-task", "50"});
+      const double t_chunked = run_seconds(chunked, sweep);
+      fmt::print("sweep of 1000 points, Slurm job array of 20 tasks (--slurm-points-per-task 50): {:.1f} s "
+                 "(ratio to local {:.0f}, to one point per task {:.3f})\n",
+                 t_chunked, t_chunked / t_local, t_chunked / t_slurm);
+    }
     const auto lat_local = start_latencies(local, 10);
     const auto lat_slurm = start_latencies(slurm, 10);
     const double med_local = lat_local[lat_local.size() / 2], med_slurm = lat_slurm[lat_slurm.size() / 2];

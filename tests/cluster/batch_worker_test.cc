@@ -186,6 +186,32 @@ TEST(BatchWorker, ArrayTasksStorePointsAndTheLastGathersTheSweepAsTheLocalRunDoe
     EXPECT_EQ(v[i], reference[i].max_real_part) << i;  // same code, same inputs: bit-identical
   }
 }
+
+TEST(BatchWorker, TasksOfSeveralPointsCoverTheSweep) {
+  TempDir dir;
+  const std::string db = dir.file("p.db");
+  fsdyn::v1::RunSpec spec = example_spec("rig/sweep_s3_iyy");
+  spec.mutable_sweep()->mutable_axes(0)->set_count(5);
+  {
+    auto store = open_store(dir, {}, "p.db");
+    ASSERT_TRUE(store->insert_run(run_of("p1", spec), nullptr).ok());
+    ASSERT_TRUE(store->set_batch_job("p1", "60").ok());
+  }
+  // --points-per-task 2: tasks 0, 1, 2 evaluate points {0, 1}, {2, 3}, {4}.
+  for (int64_t task : {2, 0, 1}) {
+    WorkerOptions o;
+    o.db_path = db;
+    o.run_id = "p1";
+    o.job = "60";
+    o.array_task = true;
+    o.point = task * 2;
+    o.points = 2;
+    EXPECT_EQ(run_batch_worker(o), 0) << task;
+  }
+  auto store = open_store(dir, {}, "p.db");
+  EXPECT_EQ(store->get_run("p1")->state, RunState::kSucceeded);
+  EXPECT_EQ(store->channels("p1")[0].samples, 5);
+}
 #endif
 
 TEST(BatchWorker, AJobWithoutItsRunExitsCleanly) {

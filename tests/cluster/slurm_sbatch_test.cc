@@ -77,6 +77,16 @@ TEST(SlurmSbatch, ArrayTasksEvaluatePointsFromTheOffset) {
   EXPECT_NE(argv.back().find("--point-offset 1000 'abc123'"), std::string::npos) << argv.back();
 }
 
+TEST(SlurmSbatch, TasksOfSeveralPointsSayHowMany) {
+  BatchJobRequest r = request();
+  r.array_tasks = 20;
+  r.point_offset = 0;
+  r.points_per_task = 50;
+  EXPECT_NE(sbatch_command(r).back().find("--point-offset 0 --points-per-task 50 'abc123'"), std::string::npos);
+  r.points_per_task = 1;  // the default says nothing
+  EXPECT_EQ(sbatch_command(r).back().find("--points-per-task"), std::string::npos);
+}
+
 TEST(SlurmSbatch, RanksAboveOneLaunchThroughSrun) {
   BatchJobRequest r = request();
   r.ranks = 8;
