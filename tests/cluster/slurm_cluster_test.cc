@@ -120,7 +120,7 @@ TEST_F(SlurmClusterTest, CliSubmitRunsAsASlurmJobAndCompletesWithTheWorkersMarke
 }
 
 TEST_F(SlurmClusterTest, SamplesStreamLiveFromTheNodeWhileTheJobRuns) {
-  const std::string id = submit_long(4);
+  const std::string id = submit_long(10);
   fsdyn::v1::Run r = h_->wait_state(id, fsdyn::v1::Run::RUNNING, 30);
   ASSERT_EQ(r.state(), fsdyn::v1::Run::RUNNING) << server_log();
   // Samples written by the worker process appear through fsdynd while the job runs.

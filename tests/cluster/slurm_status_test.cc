@@ -101,7 +101,7 @@ storage::RunRecord run(RunState state) {
   storage::RunRecord r;
   r.id = "r1";
   r.state = state;
-  r.batch_job = "7";
+  r.batch_job.assign(1, '7');  // (not = "7": GCC 12 -O3 warns falsely, -Wrestrict)
   return r;
 }
 

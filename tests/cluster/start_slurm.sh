@@ -15,7 +15,7 @@ state_dir=${1:?usage: start_slurm.sh STATE_DIR}
 ctld_port=${FSDYN_SLURMCTLD_PORT:-16817}
 slurmd_port=${FSDYN_SLURMD_PORT:-16818}
 
-for tool in slurmctld slurmd sbatch squeue scontrol scancel; do
+for tool in slurmctld slurmd sbatch squeue sinfo scontrol scancel; do
   if ! command -v "$tool" >/dev/null 2>&1; then
     echo "start_slurm.sh: '$tool' not found: install slurmctld slurmd slurm-client (make deps)" >&2
     exit 1
