@@ -6,8 +6,9 @@
 //
 // Every request but /healthz, /v1/openapi.json and the web page's files (server/web_routes.h) is
 // authenticated first (pre-routing: 401 without a known bearer token when tokens are configured) and served
-// as its caller (server/caller.h); /metrics needs an admin token when tokens are configured. With tls_cert and tls_key it serves HTTPS only; with tls_client_ca
-// it also requires a client certificate signed by that CA (mTLS). docs/operations.md.
+// as its caller (server/caller.h); /metrics needs an admin token when tokens are configured. With tls_cert
+// and tls_key it serves HTTPS only; with tls_client_ca it also requires a client certificate signed by that
+// CA (mTLS). docs/operations.md.
 #pragma once
 
 #include <memory>
