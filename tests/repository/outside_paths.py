@@ -4,7 +4,8 @@
 Offenders, each printed as file:line: text:
   - the sibling folder of the project's source material: "../shared" and the FSDYN_SHARED_DIR define that
     pointed at it;
-  - machine paths: /work/..., home folders (/home/NAME, /Users/NAME, /root/);
+  - machine paths: /work/..., home folders (/home/NAME, /Users/NAME, /root/), and CMake paths that climb
+    above the source root (${PROJECT_SOURCE_DIR}/.., ${CMAKE_SOURCE_DIR}/..);
   - the names of the source specifications and design notes that live there (seed-*.md,
     service-conventions.md and openfoam-baseline.md outside docs/reference/, DESIGN.md, STYLE.md): the
     repository's own write-ups are docs/reference/*.md and docs/design.md.
@@ -25,6 +26,7 @@ import tempfile
 RULES = [
     (re.compile(r"\.\./shared\b"), "../shared is not part of the repository"),
     (re.compile(r"\bFSDYN_SHARED_DIR\b"), "FSDYN_SHARED_DIR points outside the repository"),
+    (re.compile(r"\$\{(?:PROJECT|CMAKE)_SOURCE_DIR\}/\.\.(?=[/\"\s)]|$)"), "a path above the repository root"),
     (re.compile(r"(?<![\w.-])/work/"), "machine path /work/"),
     (re.compile(r"(?<![\w.-])/(?:home|Users)/[A-Za-z_][\w.-]*"), "home folder path"),
     (re.compile(r"(?<![\w.-])/root/"), "home folder path /root/"),
@@ -84,6 +86,7 @@ def self_test():
         "cat /root/.bashrc",
         '(DESIGN.md, "Layers")',
         "habit 3 of STYLE.md",
+        'set(DATA "${CMAKE_SOURCE_DIR}/../data")',
     ]
     good = [
         'execl("/usr/bin/env", "env", nullptr);',
@@ -95,6 +98,8 @@ def self_test():
         'docs/design.md, "Layers"',
         "/etc/ssl/certs and /var/lib/fsdyn",
         "home/work/page is not a path here",
+        'FSDYN_EXAMPLES_DIR="${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../../examples/slosh"',
+        'FSDYN_VALIDATION_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/validation/data"',
     ]
     with tempfile.TemporaryDirectory() as d:
         with open(os.path.join(d, "bad.txt"), "w") as f:
