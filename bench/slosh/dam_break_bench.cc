@@ -12,10 +12,12 @@
 // where wall times depend on the load (the benchmark prints the load average).
 //
 // Usage: slosh_dam_break_bench [N] [threads...] [--sigma=S] [--cfl=C] [--interfoam=run|recorded|skip]
-//                              [--interfoam-maxco=M] [--separate]
+//                              [--interfoam-maxco=M] [--separate] [--no-load-cap]
 //   --sigma: fsdyn's surface tension (default 0.07 N/m, the interFoam tutorial's); --cfl: fsdyn's Courant
 //   number (default 0.4); --interfoam-maxco: interFoam's maxCo = maxAlphaCo (default 1, the tutorial's; at
 //   0.5 its front matches fsdyn's within 0.05, docs/slosh.md; recorded file interfoam_dam_break_<N>_maxco<M>.txt);
+//   --no-load-cap: the thread counts asked for even on a loaded machine (the solver otherwise caps them by
+//   the idle cores, solvers/slosh/thread_policy.h), to measure the scaling itself;
 //   --separate: also runs fsdyn with sigma = 0 and with cfl / 2 (first-order time integration), and (with
 //   --interfoam=run) interFoam with a closed lid and with sigma = 0, and prints every front difference.
 #include <unistd.h>
@@ -37,6 +39,8 @@ using namespace fsdyn::slosh;
 
 namespace {
 
+bool g_load_cap = true;  // --no-load-cap: measure the scaling itself, whatever the machine's load
+
 SloshParams dam(int n, int threads, double sigma, double cfl) {
   const double a = 0.146;
   SloshParams p;
@@ -50,6 +54,7 @@ SloshParams dam(int n, int threads, double sigma, double cfl) {
   p.fill.blocks = {LiquidBlock{{0, 0, -1}, {a, 2 * a, 1}}};
   p.motion.gravity = {0, -9.81, 0};
   p.threads = threads;
+  p.cap_threads_by_load = g_load_cap;
   p.surface_tension = sigma;
   p.cfl = cfl;
   return p;
@@ -116,9 +121,9 @@ Run run_fsdyn(int n, int threads, double sigma, double cfl, double t_end, double
   r.ok = true;
   print_profile(s.profile());
   std::printf(
-      "fsdyn %dx%d sigma %.3g cfl %.2g threads %d: %ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step "
+      "fsdyn %dx%d sigma %.3g cfl %.2g threads %d (used %d): %ld steps, wall %.2f s, cpu %.2f s, %.3f us/cell/step "
       "(wall), %.3f (cpu), %.1f MG-PCG its/step, %.1f viscous CG its/step, volume error %.2e\n",
-      n, n, sigma, cfl, threads, r.steps, r.wall, r.cpu, r.wall * 1e6 / (double(r.steps) * n * n),
+      n, n, sigma, cfl, threads, s.threads_in_use(), r.steps, r.wall, r.cpu, r.wall * 1e6 / (double(r.steps) * n * n),
       r.cpu * 1e6 / (double(r.steps) * n * n), double(pit) / r.steps, double(vit) / r.steps, s.diagnostics().volume_error);
   return r;
 }
@@ -180,8 +185,13 @@ void print_fronts(const char* what, const History& a, const History& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // The wait policy of the OpenMP threads (passive unless the environment says otherwise) is the solver
-  // library's own choice (solvers/slosh/thread_policy.h).
+  // OpenMP threads that wait at a barrier spin by default; on a shared machine that turns 2 threads into a
+  // 100x slow-down. The runtime reads OMP_WAIT_POLICY only at start-up, so re-execute with it set
+  // (solvers/slosh/thread_policy.h says why the library cannot set it).
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);
+  }
   int n = 160;
   double sigma = 0.07, cfl = 0.4, maxco = 1;
   std::string interfoam = "run";
@@ -197,6 +207,8 @@ int main(int argc, char** argv) {
       interfoam = a.substr(12);
     else if (a.rfind("--interfoam-maxco=", 0) == 0)
       maxco = std::atof(a.c_str() + 18);
+    else if (a == "--no-load-cap")
+      g_load_cap = false;
     else if (a == "--separate")
       separate = true;
     else if (!have_n) {
@@ -210,7 +222,7 @@ int main(int argc, char** argv) {
   if (n < 4 || bad_threads || (interfoam != "run" && interfoam != "recorded" && interfoam != "skip")) {
     std::fprintf(stderr,
                  "usage: slosh_dam_break_bench [N (cells per side, >= 4)=160] [threads...=1 2] "
-                 "[--sigma=S] [--cfl=C] [--interfoam=run|recorded|skip] [--interfoam-maxco=M] [--separate]\n");
+                 "[--sigma=S] [--cfl=C] [--interfoam=run|recorded|skip] [--interfoam-maxco=M] [--separate] [--no-load-cap]\n");
     return 2;
   }
   const double ts = std::sqrt(2 * 9.81 / kA), t_end = 3.0 / ts;
@@ -253,7 +265,7 @@ int main(int argc, char** argv) {
                 of.cpu * 1e6 / (double(of.steps) * n * n));
     print_fronts("fsdyn / interFoam", first.front, of.front);
     std::printf("  target |dZ| <= 0.05; interFoam's front is cell-quantised, dx/a = %.3f\n", 4.0 / n);
-    std::printf("ratio interFoam/fsdyn (%d thread): wall %.2f, cpu %.2f (target >= 3)\n", threads.front(),
+    std::printf("ratio interFoam/fsdyn (%d thread): wall %.2f, cpu %.2f (target >= 10)\n", threads.front(),
                 of.wall / first.wall, of.cpu / first.cpu);
   } else if (interfoam != "skip") {
     const std::string why = ran_interfoam ? "the interFoam run failed"

@@ -1,5 +1,6 @@
 #include "jobs/slosh/slosh_convert.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fsdyn::slosh {
@@ -98,7 +99,7 @@ fsdyn::slosh::SloshParams to_params(const fsdyn::v1::SloshSpec& spec) {
   if (n.pressure_tolerance() != 0) p.pressure_tolerance = n.pressure_tolerance();
   if (n.max_pressure_iterations() != 0) p.max_pressure_iterations = n.max_pressure_iterations();
   if (n.max_steps() != 0) p.max_steps = n.max_steps();
-  p.threads = n.threads() > 0 ? n.threads() : 1;
+  p.threads = std::max(n.threads(), 0);  // 0: automatic (solvers/slosh/thread_policy.h)
   p.steady_tolerance = n.steady_tolerance();
   p.sample_interval = spec.output().sample_interval();
   p.field_interval = spec.output().field_interval();

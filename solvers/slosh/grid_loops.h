@@ -68,6 +68,18 @@ void for_each_face(const FlowGrid& g, int d, Body&& body) {
   for_each_point(g.fn(d, 0), g.fn(d, 1), g.fn(d, 2), body);
 }
 
+// As for_each_cell, for bodies whose cost varies by orders of magnitude between cells (work only in the
+// interface band): rows are handed out dynamically, a few at a time.
+template <class Body>
+void for_each_cell_uneven(const FlowGrid& g, Body&& body) {
+  const int n0 = g.n(0), n1 = g.n(1), n2 = g.n(2);
+  [[maybe_unused]] const bool shared = share_loop(g.cell_count());
+#pragma omp parallel for collapse(2) schedule(dynamic, 4) if (shared)
+  for (int k = 0; k < n2; ++k)
+    for (int j = 0; j < n1; ++j)
+      for (int i = 0; i < n0; ++i) body(i, j, k, g.cell(i, j, k));
+}
+
 // body(n) for n in [0, count): flat loops over arrays.
 template <class Body>
 void for_each_index(std::size_t count, Body&& body) {

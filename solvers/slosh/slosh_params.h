@@ -79,9 +79,11 @@ struct SloshParams {
   double pressure_tolerance = 1e-10;  // max |div u| h / U_ref after the projection
   int max_pressure_iterations = 200;
   int64_t max_steps = 2000000;
-  // OpenMP threads in the hot loops; 0: the OpenMP default (all cores). Default 1: on a loaded machine (several runs per core)
-  // OpenMP barriers spin and 2 threads can be 100x slower (docs/slosh.md, Benchmark).
-  int threads = 1;
+  // OpenMP threads in a step: > 0 at most that many, 0 automatic (1 below 100000 cells, else every core);
+  // either is capped by the idle cores of the machine (thread_policy.h; docs/slosh.md, Threads).
+  int threads = 0;
+  // false: no cap by the machine's load (benchmarks that measure the scaling itself). Not in the proto.
+  bool cap_threads_by_load = true;
   double steady_tolerance = 0;  // > 0: stop when max |du/dt| / (U_ref / T_ref) falls below it
 
   // Outputs.

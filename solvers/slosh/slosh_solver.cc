@@ -23,7 +23,7 @@ CutCellGeometry geometry_of(const SloshParams& p) {
 
 SloshSolver::SloshSolver(const SloshParams& params)
     : params_(params), grid_(geometry_of(params)), motion_(params.motion), pressure_(grid_),
-      governor_(params.threads, grid_.cell_count()) {
+      governor_(params.threads, grid_.cell_count(), params.cap_threads_by_load) {
   vertical_ = grid_.dim() == 3 ? 2 : 1;
   for (int d = 0; d < 3; ++d) phi_ref_[d] = grid_.origin(d) + 0.5 * grid_.n(d) * grid_.h(d);
   if (grid_.dim() == 2) phi_ref_[2] = 0;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "solvers/slosh/grid_loops.h"
 #include "solvers/slosh/slosh_solver.h"
 
 namespace fsdyn::slosh {
@@ -119,16 +120,11 @@ std::vector<double> smoothed_fraction(const FlowGrid& g, const std::vector<doubl
   std::vector<double> a = c, b(c.size());
   for (int e = 0; e < g.dim(); ++e) {
     const std::size_t st = g.cell_stride(e);
-    const int n0 = g.n(0), n1 = g.n(1), n2 = g.n(2);
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < n2; ++k)
-      for (int j = 0; j < n1; ++j)
-        for (int i = 0; i < n0; ++i) {
-          const int id[3] = {i, j, k};
-          const std::size_t q = g.cell(i, j, k);
-          const double lo = id[e] > 0 ? a[q - st] : a[q], hi = id[e] + 1 < g.n(e) ? a[q + st] : a[q];
-          b[q] = 0.25 * lo + 0.5 * a[q] + 0.25 * hi;
-        }
+    for_each_cell(g, [&](int i, int j, int k, std::size_t q) {
+      const int id[3] = {i, j, k};
+      const double lo = id[e] > 0 ? a[q - st] : a[q], hi = id[e] + 1 < g.n(e) ? a[q + st] : a[q];
+      b[q] = 0.25 * lo + 0.5 * a[q] + 0.25 * hi;
+    });
     std::swap(a, b);
   }
   return a;
@@ -143,30 +139,20 @@ CurvatureField interface_curvature(const FlowGrid& g, const std::vector<double>&
   out.kappa.assign(g.cell_count(), 0.0);
   out.source.assign(g.cell_count(), CurvatureSource::kNone);
   std::vector<unsigned char> band(g.cell_count(), 0);
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int k = 0; k < n2; ++k)
-    for (int j = 0; j < n1; ++j)
-      for (int i = 0; i < n0; ++i) band[g.cell(i, j, k)] = interface_cell(g, c, i, j, k);
+  for_each_cell(g, [&](int i, int j, int k, std::size_t q) { band[q] = interface_cell(g, c, i, j, k); });
 
   if (prescribed) {
-    for (int k = 0; k < n2; ++k)
-      for (int j = 0; j < n1; ++j)
-        for (int i = 0; i < n0; ++i) {
-          const std::size_t q = g.cell(i, j, k);
-          if (!band[q]) continue;
-          out.kappa[q] = prescribed({g.xc(0, i), g.xc(1, j), dim == 3 ? g.xc(2, k) : 0.0});
-          out.source[q] = CurvatureSource::kPrescribed;
-        }
+    for_each_cell(g, [&](int i, int j, int k, std::size_t q) {
+      if (!band[q]) return;
+      out.kappa[q] = prescribed({g.xc(0, i), g.xc(1, j), dim == 3 ? g.xc(2, k) : 0.0});
+      out.source[q] = CurvatureSource::kPrescribed;
+    });
     return out;
   }
 
   // 1. Height functions, the direction of the largest Youngs normal component first.
-#pragma omp parallel for collapse(2) schedule(dynamic, 4)
-  for (int k = 0; k < n2; ++k)
-    for (int j = 0; j < n1; ++j)
-      for (int i = 0; i < n0; ++i) {
-        const std::size_t q = g.cell(i, j, k);
-        if (!band[q]) continue;
+  for_each_cell_uneven(g, [&](int i, int j, int k, std::size_t q) {
+        if (!band[q]) return;
         const Vec3 m = youngs_normal(g, c, i, j, k);
         int order[3] = {0, 1, 2};
         for (int a = 1; a < dim; ++a)  // insertion sort by |m_d|, largest first
@@ -183,7 +169,7 @@ CurvatureField interface_curvature(const FlowGrid& g, const std::vector<double>&
             break;
           }
         }
-      }
+      });
 
   // 2. Mean of the neighbouring height-function curvatures; 3. smoothed-normal divergence.
   std::vector<double> cs;
@@ -194,12 +180,8 @@ CurvatureField interface_curvature(const FlowGrid& g, const std::vector<double>&
   cs = smoothed_fraction(g, c);
   const std::vector<double> kh = out.kappa;
   const std::vector<CurvatureSource> sh = out.source;
-#pragma omp parallel for collapse(2) schedule(dynamic, 4)
-  for (int k = 0; k < n2; ++k)
-    for (int j = 0; j < n1; ++j)
-      for (int i = 0; i < n0; ++i) {
-        const std::size_t q = g.cell(i, j, k);
-        if (!band[q] || sh[q] != CurvatureSource::kNone) continue;
+  for_each_cell_uneven(g, [&](int i, int j, int k, std::size_t q) {
+        if (!band[q] || sh[q] != CurvatureSource::kNone) return;
         double sum = 0;
         int cnt = 0;
         for (int dk = (dim == 3 ? -1 : 0); dk <= (dim == 3 ? 1 : 0); ++dk)
@@ -221,7 +203,7 @@ CurvatureField interface_curvature(const FlowGrid& g, const std::vector<double>&
           out.kappa[q] = smoothed_normal_curvature(g, cs, id);
           out.source[q] = CurvatureSource::kSmoothedNormal;
         }
-      }
+      });
   return out;
 }
 
@@ -230,22 +212,17 @@ std::array<std::vector<double>, 3> surface_tension_force(const FlowGrid& g, cons
   std::array<std::vector<double>, 3> f;
   for (int d = 0; d < 3; ++d) f[d].assign(g.face_count(d), 0.0);
   for (int d = 0; d < g.dim(); ++d) {
-    const int f0 = g.fn(d, 0), f1 = g.fn(d, 1), f2 = g.fn(d, 2);
     const std::size_t cs = g.cell_stride(d);
     const double hd = g.h(d);
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < f2; ++k)
-      for (int j = 0; j < f1; ++j)
-        for (int i = 0; i < f0; ++i) {
-          const std::size_t face = g.face(d, i, j, k);
-          if (!g.active_face(d, face)) continue;
+    for_each_face(g, d, [&](int i, int j, int k, std::size_t face) {
+          if (!g.active_face(d, face)) return;
           const std::size_t hi = g.cell(i, j, k), lo = hi - cs;
           const double dc = c[hi] - c[lo];
-          if (dc == 0) continue;
+          if (dc == 0) return;
           const bool a = cv.source[lo] != CurvatureSource::kNone, b = cv.source[hi] != CurvatureSource::kNone;
           const double kappa = a && b ? 0.5 * (cv.kappa[lo] + cv.kappa[hi]) : a ? cv.kappa[lo] : b ? cv.kappa[hi] : 0.0;
           f[d][face] = sigma * kappa * dc / hd;
-        }
+        });
   }
   return f;
 }

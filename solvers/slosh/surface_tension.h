@@ -38,7 +38,8 @@ struct CurvatureField {
 };
 
 // Curvature of the interface cells of c. With `prescribed` set, kappa = prescribed(cell centre) in every
-// interface cell instead (verification: the exact curvature of a known shape).
+// interface cell instead (verification: the exact curvature of a known shape); it may be called from several
+// threads at once (grid_loops.h).
 CurvatureField interface_curvature(const FlowGrid& grid, const std::vector<double>& c,
                                    const std::function<double(const Vec3&)>& prescribed = {});
 

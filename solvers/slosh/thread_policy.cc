@@ -4,28 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
 namespace fsdyn::slosh {
-namespace {
-
-// libgomp reads OMP_WAIT_POLICY once, in its own constructor, which the dynamic loader runs before the
-// program's constructors and main; only functions in the executable's .preinit_array run earlier (System V
-// ABI, "Initialization and Termination Functions"). This object is linked into every program that uses the
-// solver (SloshSolver calls ThreadGovernor), so its entry goes with it. An explicit OMP_WAIT_POLICY or
-// GOMP_SPINCOUNT in the environment wins (setenv with overwrite 0, and no change when either is set).
-void choose_passive_wait(int, char**, char**) {
-  if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("GOMP_SPINCOUNT")) setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
-}
-[[gnu::used, gnu::section(".preinit_array")]] void (*const kPreinitPassiveWait)(int, char**, char**) =
-    &choose_passive_wait;
-
-}  // namespace
-
 int choose_thread_count(int requested, std::size_t cells, int cores, double load, int own) {
   cores = std::max(cores, 1);
   const int wanted = requested > 0 ? requested : (cells < kAutoThreadsCells ? 1 : cores);
@@ -57,7 +41,10 @@ void ThreadGovernor::apply() {
   checked_ = now;
   const int wanted = requested_ > 0 ? requested_ : (cells_ < kAutoThreadsCells ? 1 : online_cores());
   // A single thread needs no load figure (and no system call).
-  threads_ = wanted == 1 ? 1 : choose_thread_count(requested_, cells_, online_cores(), load_average(), threads_);
+  if (wanted == 1 || !cap_by_load_)
+    threads_ = wanted;
+  else
+    threads_ = choose_thread_count(requested_, cells_, online_cores(), load_average(), threads_);
 #ifdef _OPENMP
   omp_set_num_threads(threads_);
 #endif

@@ -7,10 +7,12 @@
 // load, re-read every kLoadRecheckSeconds), at least 1, so an over-subscribed machine falls back to one
 // thread instead of making the run slower than one thread.
 //
-// Wait policy: waiting OpenMP threads spin by default (libgomp: 300000 iterations) before sleeping, which on
-// a loaded machine burns the core the other thread needs. The library sets OMP_WAIT_POLICY=PASSIVE for the
-// process before the OpenMP runtime starts (unless the environment sets a policy), so no executable or test
-// has to (thread_policy.cc says how).
+// Wait policy: waiting OpenMP threads spin (libgomp: 300000 iterations) before they sleep, unless
+// OMP_WAIT_POLICY=PASSIVE is set (`make test` and the dam-break benchmark set it). The library cannot set it
+// itself: libgomp reads its environment in its constructor, after libc's own initialiser has reset environ
+// to the original block, so even a .preinit_array setenv is not seen (measured with libgomp's
+// OMP_DISPLAY_ENV=VERBOSE: GOMP_SPINCOUNT stays 300000). Spinning only hurts when the cores are taken, and
+// then the count above is 1 and nothing spins.
 //
 // Thread safety: the functions are pure or read process-wide state; ThreadGovernor is per solver.
 #pragma once
@@ -35,7 +37,9 @@ double load_average();
 // kLoadRecheckSeconds.
 class ThreadGovernor {
  public:
-  ThreadGovernor(int requested, std::size_t cells) : requested_(requested), cells_(cells) {}
+  // cap_by_load false: the requested (or automatic) count whatever the load (benchmarks of the scaling).
+  ThreadGovernor(int requested, std::size_t cells, bool cap_by_load = true)
+      : requested_(requested), cells_(cells), cap_by_load_(cap_by_load) {}
   // Sets omp_set_num_threads for the calling thread when the count is due for a re-check.
   void apply();
   int threads() const { return threads_; }
@@ -43,6 +47,7 @@ class ThreadGovernor {
  private:
   int requested_;
   std::size_t cells_;
+  bool cap_by_load_;
   int threads_ = 0;  // 0: not chosen yet
   std::chrono::steady_clock::time_point checked_{};
 };

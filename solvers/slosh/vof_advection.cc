@@ -23,6 +23,7 @@
 #include <cmath>
 #include <vector>
 
+#include "solvers/slosh/grid_loops.h"
 #include "solvers/slosh/plic.h"
 #include "solvers/slosh/slosh_solver.h"
 
@@ -114,103 +115,118 @@ Vec3 youngs_normal(const FlowGrid& g, const std::vector<double>& c, int i, int j
   return m;
 }
 
+namespace {
+
+// The PLIC planes of the interface cells: normal (cell units, |m|_1 = 1, zero when undefined) and the plane
+// constant alpha of plic.h.
+struct Reconstruction {
+  std::vector<Vec3> normal;
+  std::vector<double> alpha;
+};
+
+void reconstruct_interfaces(const FlowGrid& g, const std::vector<double>& c, Reconstruction& rec) {
+  const int dim = g.dim();
+  for_each_cell(g, [&](int i, int j, int k, std::size_t q) {
+    if (c[q] <= kPure || c[q] >= 1 - kPure) return;
+    Vec3 m = youngs_normal(g, c, i, j, k);
+    const double s = std::abs(m[0]) + std::abs(m[1]) + std::abs(m[2]);
+    if (s < 1e-12) { rec.normal[q] = {0, 0, 0}; return; }
+    // Cell-unit normal scaled to physical aspect: m . x in cell units with x_d in [0, 1].
+    for (int e = 0; e < 3; ++e) m[e] = m[e] / g.h(e) * g.h(e);
+    for (double& x : m) x /= s;
+    rec.normal[q] = m;
+    rec.alpha[q] = plic_alpha(m, c[q], dim);
+  });
+}
+
+// Liquid volume (m^3, signed) through each active d-face in this sweep: the PLIC sub-box of the donor that
+// leaves in dt, bounded in cut donors by what the donor holds (item 1 of the file comment).
+void sweep_fluxes(const FlowGrid& g, const std::vector<double>& c, const std::vector<double>& ud, int d, double dt,
+                  const Reconstruction& rec, std::vector<double>& flux) {
+  const int dim = g.dim();
+  const double hd = g.h(d), area = g.face_area(d), vol = g.cell_volume();
+  const std::size_t fs = g.face_stride(d, d), cs = g.cell_stride(d);
+  for_each_face(g, d, [&](int i, int j, int k, std::size_t f) {
+    flux[f] = 0;
+    if (!g.active_face(d, f)) return;
+    const double U = ud[f];
+    if (U == 0) return;
+    const std::size_t hi = g.cell(i, j, k), lo = hi - cs;
+    const std::size_t donor = U > 0 ? lo : hi;
+    const double s = std::min(std::abs(U) * dt / hd, 1.0);
+    const double cd = c[donor];
+    double frac;
+    if (cd <= kPure) frac = 0;
+    else if (cd >= 1 - kPure) frac = 1;
+    else {
+      const Vec3& m = rec.normal[donor];
+      if (m[0] == 0 && m[1] == 0 && m[2] == 0) frac = cd;
+      else frac = U > 0 ? plic_sub_volume(m, rec.alpha[donor], dim, d, 1 - s, 1)
+                        : plic_sub_volume(m, rec.alpha[donor], dim, d, 0, s);
+    }
+    const double Q = g.aperture(d, f) * U * dt * area;  // signed flux volume
+    double F = Q * frac;
+    const double od = g.open(donor);
+    if (od < 1) {
+      // Item 1: the donor's liquid and gas bound its liquid outflow, shared between its outflow faces.
+      const std::size_t dlo = U > 0 ? f - fs : f, dhi = U > 0 ? f : f + fs;  // donor's two d-faces
+      const double out_lo = std::max(-g.aperture(d, dlo) * ud[dlo], 0.0);
+      const double out_hi = std::max(g.aperture(d, dhi) * ud[dhi], 0.0);
+      const double aq = std::abs(Q), w = aq / ((out_lo + out_hi) * dt * area);
+      const double liquid = w * cd * od * vol, gas = w * (1 - cd) * od * vol;
+      double af = std::abs(F);
+      if (aq > liquid + gas) af = aq * cd;  // more than the cell leaves: the mixture flows out
+      else af = std::clamp(af, aq - gas, liquid);
+      F = std::copysign(af, Q);
+    }
+    flux[f] = F;
+  });
+}
+
+// Conservative update of one sweep with the Weymouth-Yue divergence term (indicator cc); c is clamped to
+// [0, 1] and what fell outside is left in excess (item 2). Returns whether any cell has an excess.
+bool sweep_update(const FlowGrid& g, std::vector<double>& c, const std::vector<double>& ud, int d, double dt,
+                  const std::vector<unsigned char>& cc, const std::vector<double>& flux, std::vector<double>& excess) {
+  const double area = g.face_area(d), vol = g.cell_volume();
+  const std::size_t fs = g.face_stride(d, d);
+  std::vector<unsigned char> clipped(g.n(1) * std::size_t(g.n(2)), 0);  // per row: no reduction needed
+  for_each_cell(g, [&](int i, int j, int k, std::size_t q) {
+    const double o = g.open(q);
+    if (o <= 0) return;
+    const std::size_t flo = g.face(d, i, j, k), fhi = flo + fs;
+    const double div = (g.aperture(d, fhi) * ud[fhi] - g.aperture(d, flo) * ud[flo]) * dt * area;
+    const double v = c[q] * o * vol - (flux[fhi] - flux[flo]) + cc[q] * div;
+    const double cn = v / (o * vol);
+    if (cn < 0 || cn > 1) {
+      const double cl = std::clamp(cn, 0.0, 1.0);
+      excess[q] = v - cl * o * vol;
+      c[q] = cl;
+      clipped[j + std::size_t(g.n(1)) * k] = 1;
+    } else {
+      c[q] = cn;
+    }
+  });
+  return std::find(clipped.begin(), clipped.end(), 1) != clipped.end();
+}
+
+}  // namespace
+
 double advect_volume_fraction(const FlowGrid& g, std::vector<double>& c, const std::array<std::vector<double>, 3>& u,
                               double dt, int sweep_offset) {
   const int dim = g.dim();
-  const int nx = g.n(0), ny = g.n(1), nz = g.n(2);
   const std::size_t ncell = g.cell_count();
-  const double vol = g.cell_volume();
-  std::vector<unsigned char> cc(ncell);
-  for (std::size_t q = 0; q < ncell; ++q) cc[q] = c[q] > 0.5 ? 1 : 0;
-  std::vector<Vec3> normal(ncell);
-  std::vector<double> alpha(ncell), excess(ncell, 0.0);
+  std::vector<unsigned char> cc(ncell);  // Weymouth-Yue indicator H(c^n - 1/2), frozen over the step
+  for_each_index(ncell, [&](std::size_t q) { cc[q] = c[q] > 0.5 ? 1 : 0; });
+  Reconstruction rec{std::vector<Vec3>(ncell), std::vector<double>(ncell)};
+  std::vector<double> excess(ncell, 0.0), flux;
   std::vector<std::size_t> ring, next, seen, fresh;  // work buffers of redistribute()
   double clipped = 0;
   for (int sweep = 0; sweep < dim; ++sweep) {
     const int d = (sweep + sweep_offset) % dim;
-    const double hd = g.h(d), area = g.face_area(d);
-    const std::size_t fs = g.face_stride(d, d);
-    // Reconstruction in the cells that hold an interface.
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-          const std::size_t q = g.cell(i, j, k);
-          if (c[q] <= kPure || c[q] >= 1 - kPure) continue;
-          Vec3 m = youngs_normal(g, c, i, j, k);
-          double s = std::abs(m[0]) + std::abs(m[1]) + std::abs(m[2]);
-          if (s < 1e-12) { normal[q] = {0, 0, 0}; continue; }
-          // Cell-unit normal scaled to physical aspect: m . x in cell units with x_d in [0, 1].
-          for (int e = 0; e < 3; ++e) m[e] = m[e] / g.h(e) * g.h(e);
-          for (double& x : m) x /= s;
-          normal[q] = m;
-          alpha[q] = plic_alpha(m, c[q], dim);
-        }
-    // Fluxes through the d-faces (liquid volume, m^3).
-    std::vector<double> flux(g.face_count(d), 0.0);
-    const int f0 = g.fn(d, 0), f1 = g.fn(d, 1), f2 = g.fn(d, 2);
-    const std::size_t cs = g.cell_stride(d);
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < f2; ++k)
-      for (int j = 0; j < f1; ++j)
-        for (int i = 0; i < f0; ++i) {
-          const std::size_t f = g.face(d, i, j, k);
-          if (!g.active_face(d, f)) continue;
-          const double U = u[d][f];
-          if (U == 0) continue;
-          const std::size_t hi = g.cell(i, j, k), lo = hi - cs;
-          const std::size_t donor = U > 0 ? lo : hi;
-          const double s = std::min(std::abs(U) * dt / hd, 1.0);
-          const double cd = c[donor];
-          double frac;
-          if (cd <= kPure) frac = 0;
-          else if (cd >= 1 - kPure) frac = 1;
-          else {
-            const Vec3& m = normal[donor];
-            if (m[0] == 0 && m[1] == 0 && m[2] == 0) frac = cd;
-            else frac = U > 0 ? plic_sub_volume(m, alpha[donor], dim, d, 1 - s, 1)
-                              : plic_sub_volume(m, alpha[donor], dim, d, 0, s);
-          }
-          const double Q = g.aperture(d, f) * U * dt * area;  // signed flux volume
-          double F = Q * frac;
-          const double od = g.open(donor);
-          if (od < 1) {
-            // Item 1: the donor's liquid and gas bound its liquid outflow, shared between its outflow faces.
-            const std::size_t dlo = U > 0 ? f - fs : f, dhi = U > 0 ? f : f + fs;  // donor's two d-faces
-            const double out_lo = std::max(-g.aperture(d, dlo) * u[d][dlo], 0.0);
-            const double out_hi = std::max(g.aperture(d, dhi) * u[d][dhi], 0.0);
-            const double aq = std::abs(Q), w = aq / ((out_lo + out_hi) * dt * area);
-            const double liquid = w * cd * od * vol, gas = w * (1 - cd) * od * vol;
-            double af = std::abs(F);
-            if (aq > liquid + gas) af = aq * cd;  // more than the cell leaves: the mixture flows out
-            else af = std::clamp(af, aq - gas, liquid);
-            F = std::copysign(af, Q);
-          }
-          flux[f] = F;
-        }
-    // Conservative update with the Weymouth-Yue divergence term; the excess is kept for item 2.
-    bool any = false;
-#pragma omp parallel for collapse(2) schedule(static) reduction(|| : any)
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-          const std::size_t q = g.cell(i, j, k);
-          const double o = g.open(q);
-          if (o <= 0) continue;
-          const std::size_t flo = g.face(d, i, j, k), fhi = flo + fs;
-          const double div = (g.aperture(d, fhi) * u[d][fhi] - g.aperture(d, flo) * u[d][flo]) * dt * area;
-          const double v = c[q] * o * vol - (flux[fhi] - flux[flo]) + cc[q] * div;
-          const double cn = v / (o * vol);
-          if (cn < 0 || cn > 1) {
-            const double cl = std::clamp(cn, 0.0, 1.0);
-            excess[q] = v - cl * o * vol;
-            c[q] = cl;
-            any = true;
-          } else {
-            c[q] = cn;
-          }
-        }
-    if (!any) continue;
+    reconstruct_interfaces(g, c, rec);
+    flux.resize(g.face_count(d));
+    sweep_fluxes(g, c, u[d], d, dt, rec, flux);
+    if (!sweep_update(g, c, u[d], d, dt, cc, flux, excess)) continue;
     // Item 2, serial and in cell order (deterministic): rare, a few cells per sweep.
     for (std::size_t q = 0; q < ncell; ++q) {
       if (excess[q] == 0) continue;

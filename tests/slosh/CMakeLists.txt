@@ -7,7 +7,8 @@ function(fsdyn_slosh_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-fsdyn_slosh_test(slosh_unit_test unit plic_test.cc pressure_solver_test.cc motion_test.cc params_test.cc run_test.cc)
+fsdyn_slosh_test(slosh_unit_test unit plic_test.cc pressure_solver_test.cc motion_test.cc params_test.cc run_test.cc
+                 thread_policy_test.cc)
 fsdyn_slosh_test(slosh_validation_test validation cavity_test.cc hydrostatic_test.cc sloshing_test.cc dam_break_test.cc
                  surface_tension_test.cc)
 target_compile_definitions(slosh_validation_test PRIVATE FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

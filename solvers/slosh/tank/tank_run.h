@@ -42,10 +42,9 @@ struct TankRunSpec {
   double end_time = 1;                        // [s]
   double sample_interval = 0.01;              // [s]
   double cfl = 0.4;
-  // [-] OpenMP threads inside a step; <= 0 means 1 (as SloshSpec.numerics.threads). One thread is the
-  // fast choice on a shared machine: at 2 threads and load ~9 on 2 cores, OpenMP's spinning barriers made
-  // the I3 run 10x slower in wall time and 15x in CPU time (docs/slosh_tanks.md, Speed).
-  int threads = 1;
+  // [-] OpenMP threads inside a step: > 0 at most that many, 0 automatic (SloshParams::threads,
+  // thread_policy.h: by grid size, capped by the idle cores of a loaded machine).
+  int threads = 0;
   std::vector<TankSensor> sensors;
 };
 
