@@ -4,9 +4,10 @@
 //
 // Anchor: OpenFOAM interFoam v1912 (Debian `openfoam`) on the same obstacle-free case and grid, to the same
 // end time, run in this benchmark by bench/slosh/interfoam_dam_break.sh when `interFoam` is on the PATH
-// (protocol of ../shared/specs/openfoam-baseline.md 3.4: maxCo 1, no field output, per-step front probes);
+// (protocol of docs/reference/openfoam-baseline.md 3.4: maxCo 1, no field output, per-step front probes);
 // reported: wall and CPU time of both, the ratio, and both fronts at the Martin & Moyce T points with their
-// largest difference (target: fsdyn >= 3x faster with |dZ| <= 0.05). Without OpenFOAM, or with
+// largest difference (issue 17's target: >= 10x less CPU than interFoam at maxCo 0.5, |dZ| <= 0.05). Without
+// OpenFOAM, or with
 // --interfoam=recorded, the interFoam run recorded in bench/slosh/results/interfoam_dam_break_<N>.txt (the
 // same script's output) is the anchor, and the benchmark says so. CPU times matter on a shared machine,
 // where wall times depend on the load (the benchmark prints the load average).

@@ -1,4 +1,4 @@
-# fsdyn_slosh: two-phase VOF sloshing solver in a moving container (issue 5; specs/seed-sloshing-cfd.md 8.2).
+# fsdyn_slosh: two-phase VOF sloshing solver in a moving container (issue 5; docs/reference/sloshing-cfd.md 8.2).
 # geometry/*.cc and tank/*.cc (curved tanks, issue 6) join the same library.
 file(GLOB FSDYN_SLOSH_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cc

@@ -1,5 +1,5 @@
 // ContainerMotion gives the kinematics of the container frame that the flow is computed in
-// (specs/seed-sloshing-cfd.md 1.1, 1.2 and 8.2 item 1): angular velocity Omega(t) and its rate, the
+// (docs/reference/sloshing-cfd.md 1.1, 1.2 and 8.2 item 1): angular velocity Omega(t) and its rate, the
 // acceleration a_c(t) of the reference point, the gravity vector g_c(t), all in container components, and
 // the point of the rotation axis. The inertial body acceleration at container position x, relative velocity
 // v, is (spec 1.2, "what a fixed-grid code evaluates")

@@ -1,4 +1,4 @@
-// Integral diagnostics of the sloshing state (specs/seed-sloshing-cfd.md 8.2 item 7), all weighted by the
+// Integral diagnostics of the sloshing state (docs/reference/sloshing-cfd.md 8.2 item 7), all weighted by the
 // cut-cell open volumes so that they hold unchanged for curved tanks.
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // FlowGrid is the staggered (MAC) grid of the sloshing solver: cell-centred volume fraction and pressure,
 // face-normal velocities, and the container's cut-cell geometry (solvers/slosh/geometry/cut_cells.h) that
-// weights every volume and flux (specs/seed-sloshing-cfd.md 8.2 items 2 and 6).
+// weights every volume and flux (docs/reference/sloshing-cfd.md 8.2 items 2 and 6).
 //
 // Index order follows GridBox: cell (i, j, k) at i + nx (j + ny k); the d-faces of component d live on a
 // grid with n_d + 1 points along d. A 2D run has nz = 1 and no z-velocity; its depth dz only scales volumes.

@@ -1,7 +1,7 @@
 // Piecewise-linear interface calculation (PLIC) geometry on the unit cell [0,1]^dim: the liquid in a cell
 // is the half-space m . x <= alpha (m points out of the liquid). Formulas of Scardovelli & Zaleski,
 // J. Comput. Phys. 164 (2000) 228-237, in the robust form used by Basilisk's geometry.h
-// (specs/seed-sloshing-cfd.md 8.2 item 3). All functions are pure and thread-safe.
+// (docs/reference/sloshing-cfd.md 8.2 item 3). All functions are pure and thread-safe.
 #pragma once
 
 #include <array>

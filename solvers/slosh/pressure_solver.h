@@ -1,5 +1,5 @@
 // PressureSolver solves the variable-coefficient pressure Poisson equation of the projection step
-// (specs/seed-sloshing-cfd.md 8.2 item 6), written in finite-volume "conductance" form on the cells of a
+// (docs/reference/sloshing-cfd.md 8.2 item 6), written in finite-volume "conductance" form on the cells of a
 // FlowGrid:
 //
 //     (A p)_c = sum over faces f of c of T_f (p_c - p_nb(f)) = b_c,   T_f = dt a_f A_f / (rho_f h),

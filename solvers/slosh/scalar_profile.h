@@ -1,5 +1,5 @@
 // ScalarProfile is a prescribed scalar history q(t) with its first two derivatives and its integral: a
-// constant, a sinusoid, a half-cosine ramp (specs/seed-sloshing-cfd.md 7.4, "Ramp for R-I2/I3"), or a table
+// constant, a sinusoid, a half-cosine ramp (docs/reference/sloshing-cfd.md 7.4, "Ramp for R-I2/I3"), or a table
 // smoothed by a monotone piecewise-cubic Hermite interpolant (Fritsch & Carlson, SIAM J. Numer. Anal. 17
 // (1980) 238-246), as spec 8.2 item 1 asks for tachometer-like tables. Outside a table's range the end
 // values hold (zero slope). Immutable after construction; thread-safe.

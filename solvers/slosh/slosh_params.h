@@ -1,4 +1,4 @@
-// SloshParams is everything a sloshing run needs (issue 5; specs/seed-sloshing-cfd.md 1, 7, 8.2): the grid
+// SloshParams is everything a sloshing run needs (issue 5; docs/reference/sloshing-cfd.md 1, 7, 8.2): the grid
 // over the container's bounding box and, optionally, its cut-cell geometry; the two fluids; the initial
 // liquid; the walls; the container motion; numerics; outputs. validate() names every violation by the
 // proto field path of fsdyn.v1.SloshSpec (proto/fsdyn/v1/slosh.proto), relative to that message.

@@ -80,7 +80,7 @@ class SloshSolver {
   // Runs to params.end_time into ctx: channels, samples, fields, summary, progress and stop.
   SolverOutcome run(SolverContext& ctx);
 
-  // Externally supplied container kinematics (the flex coupling, specs/seed-flexible-rig.md 5.1-5.2):
+  // Externally supplied container kinematics (the flex coupling, docs/reference/flexible-rig.md 5.1-5.2):
   // advances from time() to t_end with the motion interpolated linearly in time from the state given by
   // the previous call (on the first call: `end` throughout) to `end`, sub-stepping at the solver's stable
   // dt. From the first call on, params.motion is no longer used (also not by diagnostics() or pressure()).

@@ -1,4 +1,4 @@
-// Surface tension of the sloshing solver (issue 5; specs/seed-sloshing-cfd.md 8.2 item 4): interface
+// Surface tension of the sloshing solver (issue 5; docs/reference/sloshing-cfd.md 8.2 item 4): interface
 // curvature, the balanced-force continuum surface force at faces and the capillary time-step limit.
 //
 // Curvature (kappa = div n, n the unit normal pointing out of the liquid: kappa = 1/R for a 2D drop, 2/R for

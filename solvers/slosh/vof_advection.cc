@@ -1,4 +1,4 @@
-// Geometric VOF advection (specs/seed-sloshing-cfd.md 8.2 item 3): PLIC reconstruction with Youngs normals
+// Geometric VOF advection (docs/reference/sloshing-cfd.md 8.2 item 3): PLIC reconstruction with Youngs normals
 // and direction-split flux polygons, made conservative by Weymouth & Yue (2010): each 1D sweep adds
 // c_c dt d(u_d)/dx_d with c_c = H(c^n - 1/2) frozen over the step, so the sweeps sum to c_c div(u) = 0.
 //

@@ -1,7 +1,7 @@
 // Builds the CutCellGeometry (cut_cells.h) of a TankShape on a Cartesian grid: the volume fraction of every
 // cell inside the container, the open fraction of every face, and, for every open cell that touches the
 // wall (cut cells, and open cells closed on a side by a wall lying on a grid face), the wall normal and area.
-// Spec: specs/seed-sloshing-cfd.md section 8.2 item 2 (embedded-boundary cut cells, volume and face
+// Spec: docs/reference/sloshing-cfd.md section 8.2 item 2 (embedded-boundary cut cells, volume and face
 // apertures).
 //
 // Method: a cell (or face) whose centre lies farther from the wall than its half-diagonal is entirely

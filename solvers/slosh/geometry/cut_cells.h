@@ -1,5 +1,5 @@
 // CutCellGeometry describes a container's walls embedded in the Cartesian grid of the sloshing solver
-// (specs/seed-sloshing-cfd.md section 8.2; the cut-cell finite-volume method of embedded boundaries, as in
+// (docs/reference/sloshing-cfd.md section 8.2; the cut-cell finite-volume method of embedded boundaries, as in
 // Basilisk's embed.h): for every cell the fraction of its volume that lies inside the container, and for
 // every face the fraction of its area that is open to flow. A box container that fills the grid has all
 // fractions 1. The flow solver weights volumes by cell_open and fluxes by the face apertures, so that mass

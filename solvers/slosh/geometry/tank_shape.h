@@ -1,7 +1,7 @@
 // A TankShape is the rigid container of the sloshing solver, in the container frame: origin at the container
 // centre, z up along the container's symmetry axis (upright shapes), lengths in m. Its walls are the zero
 // level of an exact signed distance function (negative inside), which the cut-cell integration
-// (cut_cell_builder.h) reads. Spec: specs/seed-sloshing-cfd.md sections 5 (the seed's spheres), 8.2 item 2.
+// (cut_cell_builder.h) reads. Spec: docs/reference/sloshing-cfd.md sections 5 (the seed's spheres), 8.2 item 2.
 //
 // Shapes:
 //   sphere     radius R.

@@ -1,4 +1,4 @@
-// Initial states of the seed's tank runs (specs/seed-sloshing-cfd.md 1.8 and 6.2): the liquid fraction of a
+// Initial states of the seed's tank runs (docs/reference/sloshing-cfd.md 1.8 and 6.2): the liquid fraction of a
 // plane free surface in a curved tank, and the initial relative velocity of each spin-up family.
 //   capped, ramp, table: relative velocity v = 0 (capped: solid-body rotation at Omega_f under the lid,
 //                        which is relative rest; ramp/table: at rest with Omega(0) = 0);

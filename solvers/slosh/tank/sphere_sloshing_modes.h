@@ -1,5 +1,5 @@
 // Natural sloshing frequencies of a half-filled sphere (linear, inviscid, irrotational), the reference of
-// test A11 (specs/seed-sloshing-cfd.md 6.3 and 7.2). Nondimensional eigenvalue lambda = omega^2 R / g.
+// test A11 (docs/reference/sloshing-cfd.md 6.3 and 7.2). Nondimensional eigenvalue lambda = omega^2 R / g.
 //
 // Method (Rayleigh-Ritz on harmonic functions, an independent formulation of the spec's tabulated value):
 // the velocity potential of azimuthal order m is expanded as

@@ -1,4 +1,4 @@
-// The seed's tank motions as plain parameters (specs/seed-sloshing-cfd.md 1.1, 1.8, 5.2-5.4, 7.4) and their
+// The seed's tank motions as plain parameters (docs/reference/sloshing-cfd.md 1.1, 1.8, 5.2-5.4, 7.4) and their
 // translation into the flow solver's ContainerMotion (container_motion.h):
 //   capped     solid-body rotation at the final rate under a lid, lid removed at t = 0 (H1, H2, H5, I1);
 //              Omega(t) = Omega_f for t >= 0, initial relative velocity 0;

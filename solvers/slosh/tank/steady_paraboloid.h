@@ -1,5 +1,5 @@
 // The analytic steady free surface of liquid in solid-body rotation in a partly filled sphere whose centre
-// sits at arm d from a vertical spin axis (specs/seed-sloshing-cfd.md section 6.1, the reference of tests
+// sits at arm d from a vertical spin axis (docs/reference/sloshing-cfd.md section 6.1, the reference of tests
 // A3, A4, A5 and R-H1..R-I3). Nondimensional: lengths / R, z up, x pointing away from the spin axis, sphere
 // centre at the origin. Relative rest gives p / rho = -g z + Omega^2 rho_axis^2 / 2 + const, so the surface is
 //   $z_s(x, y) = a [(x + d^*)^2 + y^2] + c,\quad a = \Omega^2 R / (2 g),\ d^* = d / R,$

@@ -4,7 +4,7 @@
 // every sample the wall heights of the sensors (wall_sensor.h, channels "h_wall.<name>" and
 // "h_inside.<name>", h / R), the spin rate, the liquid volume error, mass centre, relative kinetic energy,
 // dissipation rate, wall force and moment, and the deviation from the steady paraboloid at the final spin
-// rate (sphere tanks only). Spec: specs/seed-sloshing-cfd.md 5, 7.2, 7.4, 8.2 item 7.
+// rate (sphere tanks only). Spec: docs/reference/sloshing-cfd.md 5, 7.2, 7.4, 8.2 item 7.
 //
 // Outcome: completed at end_time; stopped when ctx.stop_requested() (checked every step); diverged with
 // the step and time when the solver's state became non-finite, after recording the last state.

@@ -1,4 +1,4 @@
-// Sensors of the seed's tank runs, read from the flow solver's fields (specs/seed-sloshing-cfd.md 5.4,
+// Sensors of the seed's tank runs, read from the flow solver's fields (docs/reference/sloshing-cfd.md 5.4,
 // 7.4 and 8.2 item 7): the free-surface height at the wall at a sensor azimuth, as the seed's
 // photopotentiometers measured it (h / r above the equatorial plane), and integral diagnostics.
 //
