@@ -7,7 +7,8 @@ function(fsdyn_slosh_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-fsdyn_slosh_test(slosh_unit_test unit plic_test.cc pressure_solver_test.cc motion_test.cc params_test.cc run_test.cc)
+fsdyn_slosh_test(slosh_unit_test unit plic_test.cc pressure_solver_test.cc motion_test.cc params_test.cc run_test.cc
+                 thread_policy_test.cc)
 # The reference cases (cavity, dam break, tank periods, hydrostatics, the long runs) are in tests/validation/.
 fsdyn_slosh_test(slosh_validation_test validation surface_tension_test.cc)
 
