@@ -1,6 +1,7 @@
 # fsdyn_jobs: proto specs -> solver inputs (validation, estimates, runs). One <solver>_job.cc per solver,
 # compiled only when that solver is part of the build.
-set(FSDYN_JOBS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cc)
+set(FSDYN_JOBS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cc ${CMAKE_CURRENT_SOURCE_DIR}/job_kind.cc
+    ${CMAKE_CURRENT_SOURCE_DIR}/prepare.cc)
 set(FSDYN_JOBS_DEFS)
 set(FSDYN_JOBS_LIBS)
 foreach(solver IN LISTS FSDYN_SOLVERS)

@@ -2,6 +2,7 @@
 // listed by jobs/registry.cc when that solver is built (FSDYN_SOLVERS).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "jobs/job_kind.h"
@@ -19,5 +20,9 @@ const std::vector<JobKind>& all_job_kinds();
 
 // The kind for a spec's oneof case, or nullptr when this build does not have it.
 const JobKind* find_job_kind(fsdyn::v1::RunSpec::KindCase kind_case);
+
+// The name of a spec's kind, the RunSpec oneof field's name ("rig"; JobKind::name), also for a kind this
+// build lacks; "" when no kind is set.
+std::string kind_name(const fsdyn::v1::RunSpec& spec);
 
 }  // namespace fsdyn::jobs

@@ -29,4 +29,9 @@ const JobKind* find_job_kind(fsdyn::v1::RunSpec::KindCase kind_case) {
   return nullptr;
 }
 
+std::string kind_name(const fsdyn::v1::RunSpec& spec) {
+  const auto* field = fsdyn::v1::RunSpec::descriptor()->FindFieldByNumber(spec.kind_case());
+  return field ? field->name() : std::string();
+}
+
 }  // namespace fsdyn::jobs

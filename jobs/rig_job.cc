@@ -2,12 +2,14 @@
 // jobs/rig/spec_convert.h. Both kinds are stateless and safe to call from several workers at once.
 #include "jobs/rig_job.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <thread>
 
 #include "jobs/kinds.h"
+#include "jobs/prepare.h"
 #include "jobs/rig/spec_convert.h"
 #include "solvers/rig/equilibrium.h"
 #include "solvers/rig/simulate.h"
@@ -78,7 +80,37 @@ void stability_summary(const fsdyn::rig::StabilityAnalysis& a, SolverContext& ct
   ctx.set_summary({"eigenvalues", 0, eig, "1/s"});
 }
 
-constexpr int kRigChannels = 30;
+// Rig: 30 channels (rig_channels()) at sample_rate over end_time.
+ResourceEstimate estimate_rig(const fsdyn::rig::RigParams& p) {
+  ResourceEstimate e;
+  const double rows = std::floor(p.end_time * p.sample_rate) + 2;
+  e.samples = rows * static_cast<double>(fsdyn::rig::rig_channels().size());
+  // DOPRI5 takes ~ (fastest frequency) * T * (1/rtol)^(1/5) / 8 steps on this model (measured: 20 s of S2
+  // at rtol 1e-10 is 10383 steps, bench/rig); the fastest frequency is the Mode-3 pendulum
+  // Omega sqrt((r + l) / l), plus the gravity pendulum sqrt(g / l).
+  const double w = std::abs(p.spin.rate) * std::sqrt((p.hinge_radius + p.pendulum_length) / p.pendulum_length) +
+                   std::sqrt(p.gravity / p.pendulum_length) + 1;
+  e.steps = w * p.end_time * std::pow(1.0 / p.rtol, 0.2) / 8;
+  e.memory_bytes = e.samples * 8 + 64e3;
+  return e;
+}
+
+// Sweep: one analysis point per grid point; axes, 3 verdict columns and 2 nonlinear ones per point.
+ResourceEstimate estimate_sweep(const fsdyn::rig::SweepParams& s) {
+  ResourceEstimate e;
+  double n = 1;
+  for (const auto& a : s.axes) n *= std::max(1, a.count);
+  e.steps = n;
+  e.samples = n * (s.axes.size() + 3 + (s.nonlinear ? 2 : 0));
+  e.memory_bytes = n * 128 + e.samples * 8 + 1e5 * std::max(1u, std::thread::hardware_concurrency());
+  return e;
+}
+
+SolverOutcome run_rig_with_summary(const fsdyn::rig::RigParams& p, SolverContext& ctx) {
+  stability_summary(fsdyn::rig::analyze_stability(p), ctx);
+  ctx.set_summary({"cg_height", p.cg_height, "", "m"});
+  return fsdyn::rig::run_rig(p, ctx);
+}
 
 }  // namespace
 
@@ -92,67 +124,31 @@ FieldViolations analyze_rig_stability(const fsdyn::v1::RigSpec& rig, fsdyn::v1::
 }
 
 JobKind rig_job_kind() {
-  JobKind k;
-  k.name = "rig";
-  k.spec_case = fsdyn::v1::RunSpec::kRig;
-  k.validate = [](const fsdyn::v1::RunSpec& spec, FieldViolations& out) {
-    FieldViolations v = out.scoped("rig");
-    fsdyn::rig::RigParams p;
-    rig_spec::to_params(spec.rig(), v, &p);
-  };
-  k.estimate = [](const fsdyn::v1::RunSpec& spec) {
+  JobKind k{"rig", fsdyn::v1::RunSpec::kRig, {}};
+  k.convert = [](const fsdyn::v1::RunSpec& spec) -> StatusOr<PreparedRun> {
     FieldViolations v;
+    FieldViolations scoped = v.scoped("rig");
     fsdyn::rig::RigParams p;
-    rig_spec::to_params(spec.rig(), v, &p);
-    ResourceEstimate e;
-    const double rows = std::floor(p.end_time * p.sample_rate) + 2;
-    e.samples = rows * kRigChannels;
-    // DOPRI5 takes ~ (fastest frequency) * T * (1/rtol)^(1/5) / 8 steps on this model (measured: 20 s of S2
-    // at rtol 1e-10 is 10383 steps, bench/rig); the fastest frequency is the Mode-3 pendulum
-    // Omega sqrt((r + l) / l), plus the gravity pendulum sqrt(g / l).
-    const double w = std::abs(p.spin.rate) * std::sqrt((p.hinge_radius + p.pendulum_length) / p.pendulum_length) +
-                     std::sqrt(p.gravity / p.pendulum_length) + 1;
-    e.steps = w * p.end_time * std::pow(1.0 / p.rtol, 0.2) / 8;
-    e.memory_bytes = e.samples * 8 + 64e3;
-    return e;
-  };
-  k.run = [](const fsdyn::v1::RunSpec& spec, SolverContext& ctx) {
-    FieldViolations v;
-    fsdyn::rig::RigParams p;
-    rig_spec::to_params(spec.rig(), v, &p);
-    stability_summary(fsdyn::rig::analyze_stability(p), ctx);
-    ctx.set_summary({"cg_height", p.cg_height, "", "m"});
-    return fsdyn::rig::run_rig(p, ctx);
+    rig_spec::to_params(spec.rig(), scoped, &p);
+    if (!v.empty()) return invalid_spec(v);
+    const ResourceEstimate e = estimate_rig(p);  // before p moves into the run
+    return prepared(e, std::move(p), run_rig_with_summary);
   };
   return k;
 }
 
 JobKind sweep_job_kind() {
-  JobKind k;
-  k.name = "sweep";
-  k.spec_case = fsdyn::v1::RunSpec::kSweep;
-  k.validate = [](const fsdyn::v1::RunSpec& spec, FieldViolations& out) {
-    FieldViolations v = out.scoped("sweep");
-    fsdyn::rig::SweepParams s;
-    rig_spec::to_sweep_params(spec.sweep(), v, &s);
-  };
-  k.estimate = [](const fsdyn::v1::RunSpec& spec) {
+  JobKind k{"sweep", fsdyn::v1::RunSpec::kSweep, {}};
+  k.convert = [](const fsdyn::v1::RunSpec& spec) -> StatusOr<PreparedRun> {
     FieldViolations v;
+    FieldViolations scoped = v.scoped("sweep");
     fsdyn::rig::SweepParams s;
-    rig_spec::to_sweep_params(spec.sweep(), v, &s);
-    ResourceEstimate e;
-    double n = 1;
-    for (const auto& a : s.axes) n *= std::max(1, a.count);
-    e.steps = n;
-    e.samples = n * (s.axes.size() + 3 + (s.nonlinear ? 2 : 0));
-    e.memory_bytes = n * 128 + e.samples * 8 + 1e5 * std::max(1u, std::thread::hardware_concurrency());
-    return e;
-  };
-  k.run = [](const fsdyn::v1::RunSpec& spec, SolverContext& ctx) {
-    FieldViolations v;
-    fsdyn::rig::SweepParams s;
-    rig_spec::to_sweep_params(spec.sweep(), v, &s);
-    return fsdyn::rig::run_sweep(s, ctx);
+    rig_spec::to_sweep_params(spec.sweep(), scoped, &s);
+    if (!v.empty()) return invalid_spec(v);
+    const ResourceEstimate e = estimate_sweep(s);  // before s moves into the run
+    return prepared(e, std::move(s), [](const fsdyn::rig::SweepParams& in, SolverContext& ctx) {
+      return fsdyn::rig::run_sweep(in, ctx);
+    });
   };
   return k;
 }

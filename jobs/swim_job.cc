@@ -4,38 +4,40 @@
 #include <cmath>
 
 #include "jobs/kinds.h"
+#include "jobs/prepare.h"
 #include "jobs/swim/swim_convert.h"
 #include "solvers/swim/swim.h"
 
 namespace fsdyn::jobs {
 
-JobKind swim_job_kind() {
-  JobKind k;
-  k.name = "swim";
-  k.spec_case = fsdyn::v1::RunSpec::kSwim;
-  k.validate = [](const fsdyn::v1::RunSpec& spec, FieldViolations& out) {
-    FieldViolations v = out.scoped("swim");
-    const fsdyn::swim::SwimParams p = swim::to_params(spec.swim(), v);
-    fsdyn::swim::validate(p, v);
-  };
-  k.estimate = [](const fsdyn::v1::RunSpec& spec) {
-    FieldViolations ignored;
-    const fsdyn::swim::SwimParams p = swim::to_params(spec.swim(), ignored);
-    ResourceEstimate e;
-    e.steps = std::ceil(p.end_time / p.time_step);
-    const double channels = static_cast<double>(fsdyn::swim::swim_channels(p.elements).size());
-    e.samples = (std::floor(e.steps / p.output_every) + 2) * channels;
-    const double panels = static_cast<double>(p.panels_per_element) * p.elements;
-    // Influence matrices, their per-pair caches and one derivative pair per joint at a time (doubles).
-    e.memory_bytes = 8.0 * panels * panels * 12 + 8.0 * 4 * p.elements * p.elements * p.elements;
-    e.cells = p.elements + 2;
-    return e;
-  };
-  k.run = [](const fsdyn::v1::RunSpec& spec, SolverContext& ctx) {
-    FieldViolations ignored;
-    return fsdyn::swim::run_swim(swim::to_params(spec.swim(), ignored), ctx);
-  };
-  return k;
+namespace {
+
+ResourceEstimate estimate(const fsdyn::swim::SwimParams& p) {
+  ResourceEstimate e;
+  e.steps = std::ceil(p.end_time / p.time_step);
+  const double channels = static_cast<double>(fsdyn::swim::swim_channels(p.elements).size());
+  e.samples = (std::floor(e.steps / p.output_every) + 2) * channels;
+  const double panels = static_cast<double>(p.panels_per_element) * p.elements;
+  // Influence matrices, their per-pair caches and one derivative pair per joint at a time (doubles).
+  e.memory_bytes = 8.0 * panels * panels * 12 + 8.0 * 4 * p.elements * p.elements * p.elements;
+  e.cells = p.elements + 2;
+  return e;
 }
+
+StatusOr<PreparedRun> convert(const fsdyn::v1::RunSpec& spec) {
+  FieldViolations v;
+  FieldViolations scoped = v.scoped("swim");
+  fsdyn::swim::SwimParams p = swim::to_params(spec.swim(), scoped);
+  fsdyn::swim::validate(p, scoped);
+  if (!v.empty()) return invalid_spec(v);
+  const ResourceEstimate e = estimate(p);  // before p moves into the run
+  return prepared(e, std::move(p), [](const fsdyn::swim::SwimParams& in, SolverContext& ctx) {
+    return fsdyn::swim::run_swim(in, ctx);
+  });
+}
+
+}  // namespace
+
+JobKind swim_job_kind() { return JobKind{"swim", fsdyn::v1::RunSpec::kSwim, convert}; }
 
 }  // namespace fsdyn::jobs

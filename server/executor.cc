@@ -147,7 +147,11 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
   } else {
     SolverOutcome outcome;
     try {
-      outcome = kind->run(spec, ctx);
+      // The worker's one conversion of the stored spec (validated when it was created).
+      StatusOr<jobs::PreparedRun> prepared = kind->prepare(spec);
+      outcome = prepared.ok() ? prepared->run(ctx)
+                              : SolverOutcome::failed("INVALID_SPEC", "the stored spec no longer prepares: " +
+                                                                          prepared.status().message, 0, 0);
     } catch (const std::exception& ex) {
       outcome = SolverOutcome::failed("INTERNAL", std::string("solver raised an exception: ") + ex.what(), 0, 0);
     } catch (...) {

@@ -38,17 +38,6 @@ std::string new_run_id() {
   return id;
 }
 
-const char* kind_name(const fsdyn::v1::RunSpec& spec) {
-  switch (spec.kind_case()) {
-    case fsdyn::v1::RunSpec::kRig: return "rig";
-    case fsdyn::v1::RunSpec::kSweep: return "sweep";
-    case fsdyn::v1::RunSpec::kFlex: return "flex";
-    case fsdyn::v1::RunSpec::kSlosh: return "slosh";
-    case fsdyn::v1::RunSpec::kSwim: return "swim";
-    default: return "";
-  }
-}
-
 bool valid_label_key(const std::string& k) {
   if (k.empty() || k.size() > 63) return false;
   return std::all_of(k.begin(), k.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.'; });
@@ -139,20 +128,29 @@ std::optional<ApiError> RunService::validate_spec(const fsdyn::v1::RunSpec& spec
   const jobs::JobKind* kind = nullptr;
   if (spec.kind_case() != fsdyn::v1::RunSpec::KIND_NOT_SET) {
     kind = jobs::find_job_kind(spec.kind_case());
-    if (!kind) out.add(kind_name(spec), "job kind '" + std::string(kind_name(spec)) + "' is not available in this server build");
+    if (!kind) out.add(jobs::kind_name(spec), "job kind '" + jobs::kind_name(spec) + "' is not available in this server build");
   }
-  if (kind && out.empty()) {
-    try {
-      kind->validate(spec, out);
-    } catch (const std::exception& ex) {
-      out.add(kind_name(spec), std::string("validation failed: ") + ex.what());
-    }
-  }
-  if (!out.empty()) {
+  if (!kind || !out.empty()) {
     *violations = out.list();
     return std::nullopt;
   }
-  const jobs::ResourceEstimate est = kind->estimate(spec);
+  // The one conversion of the spec: its violations, or the bound it is over, or its estimate.
+  StatusOr<jobs::PreparedRun> prepared = Status::Internal("not prepared");
+  try {
+    prepared = kind->prepare(spec);
+  } catch (const std::exception& ex) {
+    out.add(jobs::kind_name(spec), std::string("validation failed: ") + ex.what());
+    *violations = out.list();
+    return std::nullopt;
+  }
+  if (!prepared.ok()) {
+    const Status& st = prepared.status();
+    if (st.code == Status::Code::kResourceExhausted) return ApiError::resource_exhausted(st.quota_subject, st.message, 413);
+    *violations = st.field_violations;
+    if (violations->empty()) violations->push_back({jobs::kind_name(spec), st.message});
+    return std::nullopt;
+  }
+  const jobs::ResourceEstimate& est = prepared->estimate;
   auto over = [](double v, double limit) { return limit > 0 && v > limit; };
   auto fmt = [](double v) { return FieldViolations::format(v); };
   if (over(est.cells, limits_.max_cells))
@@ -200,7 +198,7 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
 
   storage::RunRecord rec;
   rec.id = new_run_id();
-  rec.kind = kind_name(spec);
+  rec.kind = jobs::kind_name(spec);
   rec.title = spec.title();
   rec.spec = spec.SerializeAsString();
   rec.request_id = request.request_id();
@@ -456,7 +454,7 @@ ApiResult<fsdyn::v1::ListExamplesResponse> RunService::list_examples(const fsdyn
     if (!google::protobuf::util::JsonStringToMessage(std::string(e.json), &spec).ok()) continue;
     auto* ex = resp.add_examples();
     ex->set_name(std::string(e.name));
-    ex->set_kind(kind_name(spec));
+    ex->set_kind(jobs::kind_name(spec));
     ex->set_title(spec.title());
     *ex->mutable_spec() = std::move(spec);
   }

@@ -45,7 +45,8 @@ def rig(rigid_arm=False, elements=1, tank_mass=1.96):
         bodies.append(dict(name="tank"+s, mass=tank_mass, centre=v(sg*RT, 0, LUS-TH/2-LROD-DROP),
                            **box(tank_mass, 0.165, 0.165, 0.114)))
         joints.append(dict(type="TWO_BEAM_MOUNT", child="tank"+s, parents=["rod"+s+"a", "rod"+s+"b"]))
-    return dict(beams=beams, bodies=bodies, joints=joints, lower_shaft_inertia=3.0e-4)
+    # gravity: the seed's rounded 9.81 m/s^2 (the API's default is standard gravity 9.80665)
+    return dict(beams=beams, bodies=bodies, joints=joints, lower_shaft_inertia=3.0e-4, gravity=9.81)
 
 def write(name, title, spec):
     with open(name + ".json", "w") as f:

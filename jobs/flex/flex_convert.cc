@@ -1,5 +1,7 @@
 #include "jobs/flex/flex_convert.h"
 
+#include "jobs/proto_vector.h"
+#include "solvers/common/unset.h"
 #include "solvers/flex/seed_rig.h"
 
 namespace fsdyn::jobs::flex {
@@ -7,8 +9,27 @@ namespace fsdyn::jobs::flex {
 namespace fl = fsdyn::flex;
 
 namespace {
-fl::Vec3 vec(const fsdyn::v1::FlexVector& v) { return {v.x(), v.y(), v.z()}; }
-double or_default(double v, double d) { return v == 0 ? d : v; }
+fl::Vec3 vec(const fsdyn::v1::FlexVector& v) { return to_vec3<fl::Vec3>(v); }
+
+// FlexLiquid.slosh -> the coupled liquid's plain data (docs/flex.md, coupled mode); unset fields take the
+// defaults of fl::SloshLiquidSpec.
+fl::SloshLiquidSpec to_slosh_liquid(const fsdyn::v1::FlexSloshLiquid& s, const std::string& path, FieldViolations& out) {
+  fl::SloshLiquidSpec d;
+  d.cells_per_radius = unset_or(s.cells_per_radius(), d.cells_per_radius);
+  d.fill_fraction = unset_or(s.fill_fraction(), d.fill_fraction);
+  d.density = unset_or(s.density(), d.density);
+  d.viscosity = unset_or(s.viscosity(), d.viscosity);
+  d.tank_radius = unset_or(s.tank_radius(), d.tank_radius);
+  d.cfl = unset_or(s.cfl(), d.cfl);
+  switch (s.coupling()) {
+    case fsdyn::v1::FlexSloshLiquid::COUPLING_UNSPECIFIED:
+    case fsdyn::v1::FlexSloshLiquid::MASS_PROPERTIES: d.coupling = fl::SloshLiquidSpec::Coupling::kMassProperties; break;
+    case fsdyn::v1::FlexSloshLiquid::TRACTION: d.coupling = fl::SloshLiquidSpec::Coupling::kTraction; break;
+    default:
+      out.add(path + ".coupling", "unknown coupling mode " + std::to_string(s.coupling()) + " (MASS_PROPERTIES or TRACTION)");
+  }
+  return d;
+}
 }  // namespace
 
 fl::FlexParams to_params(const fsdyn::v1::FlexSpec& s, FieldViolations& out) {
@@ -24,9 +45,11 @@ fl::FlexParams to_params(const fsdyn::v1::FlexSpec& s, FieldViolations& out) {
     bm.axis = b.has_axis() ? vec(b.axis()) : fl::Vec3::UnitX();
     bm.y_axis = b.has_y_axis() ? vec(b.y_axis()) : fl::Vec3::UnitY();
     bm.length = b.length();
-    bm.elements = b.elements() == 0 ? 1 : b.elements();
+    bm.elements = unset_or(b.elements(), bm.elements);
     const auto& sec = b.section();
-    const double e = or_default(sec.youngs_modulus(), 0.21e12), rho = or_default(sec.density(), 7833);
+    const fl::BeamSection steel;  // the defaults: the seed's steel
+    const double e = unset_or(sec.youngs_modulus(), steel.youngs_modulus);
+    const double rho = unset_or(sec.density(), steel.density);
     if (sec.diameter() != 0) {
       if (sec.diameter() < 0) out.add("beams[" + std::to_string(i) + "].section.diameter", "must be > 0");
       bm.section = fl::BeamSection::circular(std::abs(sec.diameter()), e, rho);
@@ -68,19 +91,23 @@ fl::FlexParams to_params(const fsdyn::v1::FlexSpec& s, FieldViolations& out) {
       case fsdyn::v1::FlexLiquid::NONE: ts.liquid = fl::LiquidKind::kNone; break;
       case fsdyn::v1::FlexLiquid::FROZEN: ts.liquid = fl::LiquidKind::kFrozen; break;
       case fsdyn::v1::FlexLiquid::PENDULUM: ts.liquid = fl::LiquidKind::kPendulum; break;
+      case fsdyn::v1::FlexLiquid::SLOSH:
+        ts.liquid = fl::LiquidKind::kSlosh;
+        ts.slosh = to_slosh_liquid(l.slosh(), "tanks[" + std::to_string(i) + "].liquid.slosh", out);
+        break;
       default: out.add("tanks[" + std::to_string(i) + "].liquid.model", "unknown liquid model");
     }
     ts.liquid_mass = l.mass();
     ts.liquid_centre = vec(l.centre());
     ts.liquid_inertia = l.inertia() * fl::Mat3::Identity();
-    ts.pendulum.mass = or_default(l.pendulum_mass(), 0.517);
-    ts.pendulum.length = or_default(l.pendulum_length(), 0.04953);
+    ts.pendulum.mass = unset_or(l.pendulum_mass(), ts.pendulum.mass);
+    ts.pendulum.length = unset_or(l.pendulum_length(), ts.pendulum.length);
     ts.pendulum.pivot = vec(l.pendulum_pivot());
     ts.pendulum.damping_ratio = l.pendulum_damping_ratio();
     p.tanks.push_back(ts);
   }
   m.lower_shaft_inertia = s.lower_shaft_inertia();
-  m.gravity = s.no_gravity() ? 0.0 : or_default(s.gravity(), 9.81);
+  m.gravity = s.no_gravity() ? 0.0 : unset_or(s.gravity(), m.gravity);
   m.geometric_stiffening = s.geometric_stiffening();
   m.attachment = s.attachment() == fsdyn::v1::FlexSpec::CONSISTENT ? fl::AttachmentMode::kConsistent
                                                                   : fl::AttachmentMode::kSeed;
@@ -104,21 +131,21 @@ fl::FlexParams to_params(const fsdyn::v1::FlexSpec& s, FieldViolations& out) {
     p.impulses.push_back({im.body(), vec(im.impulse()), vec(im.offset()), im.time(), im.duration()});
   const auto& ig = s.integrator();
   switch (ig.scheme()) {
-    case fsdyn::v1::FlexIntegrator::SCHEME_UNSPECIFIED:
+    case fsdyn::v1::FlexIntegrator::SCHEME_UNSPECIFIED: break;  // the struct's default (MONOLITHIC)
     case fsdyn::v1::FlexIntegrator::STAGGERED_DIRECT: p.integrator.scheme = fl::Scheme::kStaggeredDirect; break;
     case fsdyn::v1::FlexIntegrator::STAGGERED_ITERATIVE: p.integrator.scheme = fl::Scheme::kStaggeredIterative; break;
     case fsdyn::v1::FlexIntegrator::MONOLITHIC: p.integrator.scheme = fl::Scheme::kMonolithic; break;
     default: out.add("integrator.scheme", "unknown scheme");
   }
-  p.integrator.newmark.beta = or_default(ig.beta(), 0.25);
-  p.integrator.newmark.gamma = or_default(ig.gamma(), 0.5);
-  p.integrator.dt = or_default(ig.dt(), 0.005);
-  p.integrator.max_iterations = ig.max_iterations() == 0 ? 10 : ig.max_iterations();
-  p.integrator.tolerance = or_default(ig.tolerance(), 1e-8);
+  p.integrator.newmark.beta = unset_or(ig.beta(), p.integrator.newmark.beta);
+  p.integrator.newmark.gamma = unset_or(ig.gamma(), p.integrator.newmark.gamma);
+  p.integrator.dt = unset_or(ig.dt(), p.integrator.dt);
+  p.integrator.max_iterations = unset_or(ig.max_iterations(), p.integrator.max_iterations);
+  p.integrator.tolerance = unset_or(ig.tolerance(), p.integrator.tolerance);
   p.end_time = s.end_time();
   p.output_interval = s.output_interval();
   p.modal.spin_rate = s.modal().spin_rate();
-  p.modal.modes = s.modal().modes() == 0 ? 12 : s.modal().modes();
+  p.modal.modes = unset_or(s.modal().modes(), p.modal.modes);
   return p;
 }
 

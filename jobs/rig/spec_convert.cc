@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "solvers/common/unset.h"
 #include "solvers/rig/equilibrium.h"
 #include "solvers/rig/pendulum_analogy.h"
 
@@ -57,12 +58,13 @@ void to_params(const fsdyn::v1::RigSpec& s, FieldViolations& v, fsdyn::rig::RigP
   p.d_phi2 = ic.phi2();
   p.absolute_pendulum_angles = ic.absolute_pendulum_angles();
   p.rates = {0, ic.lambda1_rate(), ic.lambda2_rate(), ic.theta1_rate(), ic.phi1_rate(), ic.theta2_rate(), ic.phi2_rate()};
-  p.rtol = s.integrator().rtol() != 0 ? s.integrator().rtol() : 1e-10;
-  p.atol = s.integrator().atol() != 0 ? s.integrator().atol() : 1e-12;
+  // Unset: the defaults of RigParams (solvers/rig/rig_params.h).
+  p.rtol = unset_or(s.integrator().rtol(), p.rtol);
+  p.atol = unset_or(s.integrator().atol(), p.atol);
   p.max_step = s.integrator().max_step();
-  p.sample_rate = s.sample_rate() != 0 ? s.sample_rate() : 100;
-  p.end_time = s.end_time() != 0 ? s.end_time() : 10;
-  p.collar_limit = s.collar().limit() != 0 ? s.collar().limit() : 0.2;
+  p.sample_rate = unset_or(s.sample_rate(), p.sample_rate);
+  p.end_time = unset_or(s.end_time(), p.end_time);
+  p.collar_limit = unset_or(s.collar().limit(), p.collar_limit);
   if (!fsdyn::v1::RigCollar::Action_IsValid(s.collar().action()))
     v.add("collar.action", "unknown collar action " + std::to_string(s.collar().action()));
   p.collar_action = s.collar().action() == fsdyn::v1::RigCollar::STOP ? fsdyn::rig::CollarAction::kStop

@@ -4,6 +4,7 @@
 
 #include "fsdyn/v1/rig.pb.h"
 #include "solvers/common/field_violations.h"
+#include "solvers/common/physical_constants.h"
 #include "solvers/rig/rig_params.h"
 #include "solvers/rig/sweep.h"
 
@@ -16,8 +17,8 @@ inline constexpr double kSlugFt2 = kSlug * kFoot * kFoot;  // kg m^2 (= N m s^2)
 // N m s per ft lbf s (damping torque per rad/s): 1 ft lbf = 1 slug ft^2/s^2 exactly, so the same factor as
 // slug ft^2 (the spec's 1.3558179 is this value to 8 digits).
 inline constexpr double kFtLbfS = kSlugFt2;
-inline constexpr double kStandardGravitySi = 9.80665;  // m/s^2
-inline constexpr double kStandardGravityUs = 32.174;   // ft/s^2, the seed's value
+inline constexpr double kStandardGravitySi = kStandardGravity;     // m/s^2 (solvers/common/physical_constants.h)
+inline constexpr double kStandardGravityUs = fsdyn::kStandardGravityUs;  // ft/s^2, the seed's value
 
 // Fills *out (SI) from spec and appends every violation to `v` (paths relative to the RigSpec).
 void to_params(const fsdyn::v1::RigSpec& spec, FieldViolations& v, fsdyn::rig::RigParams* out);

@@ -2,9 +2,11 @@
 
 #include <cmath>
 
+#include "jobs/proto_vector.h"
+#include "solvers/common/physical_constants.h"
+#include "solvers/common/unset.h"
+
 namespace fsdyn::slosh {
-
-
 
 ScalarProfile to_profile(const fsdyn::v1::Profile& p) {
   switch (p.kind_case()) {
@@ -29,7 +31,7 @@ ScalarProfile to_profile(const fsdyn::v1::Profile& p) {
 }
 
 namespace {
-fsdyn::slosh::Vec3 vec(const fsdyn::v1::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+fsdyn::slosh::Vec3 vec(const fsdyn::v1::Vector3& v) { return jobs::to_vec3<fsdyn::slosh::Vec3>(v); }
 }  // namespace
 
 fsdyn::slosh::SloshParams to_params(const fsdyn::v1::SloshSpec& spec) {
@@ -51,9 +53,7 @@ fsdyn::slosh::SloshParams to_params(const fsdyn::v1::SloshSpec& spec) {
     p.box.dz = width;
   }
   if (spec.has_liquid()) p.liquid = {spec.liquid().density(), spec.liquid().viscosity()};
-  else p.liquid = {998, 1.0e-3};
   if (spec.has_gas()) p.gas = {spec.gas().density(), spec.gas().viscosity()};
-  else p.gas = {1.2, 1.8e-5};
   p.surface_tension = spec.surface_tension();
 
   const auto& f = spec.fill();
@@ -68,11 +68,11 @@ fsdyn::slosh::SloshParams to_params(const fsdyn::v1::SloshSpec& spec) {
     p.fill.kind = Fill::Kind::kLevel;
     p.fill.level = f.depth();
     p.fill.wave_amplitude = f.wave_amplitude();
-    p.fill.wave_mode = f.wave_mode() == 0 ? 1 : f.wave_mode();
+    p.fill.wave_mode = unset_or(f.wave_mode(), p.fill.wave_mode);
   }
 
   const auto& m = spec.motion();
-  p.motion.gravity = m.has_gravity() ? vec(m.gravity()) : (three_d ? Vec3{0, 0, -9.81} : Vec3{0, -9.81, 0});
+  p.motion.gravity = m.has_gravity() ? vec(m.gravity()) : (three_d ? Vec3{0, 0, -kStandardGravity} : Vec3{0, -kStandardGravity, 0});
   p.motion.acceleration = {to_profile(m.translation().x()), to_profile(m.translation().y()),
                            to_profile(m.translation().z())};
   if (m.has_spin()) {
@@ -93,11 +93,12 @@ fsdyn::slosh::SloshParams to_params(const fsdyn::v1::SloshSpec& spec) {
 
   const auto& n = spec.numerics();
   p.end_time = spec.end_time();
-  if (n.cfl() != 0) p.cfl = n.cfl();
-  if (n.max_dt() != 0) p.max_dt = n.max_dt();
-  if (n.pressure_tolerance() != 0) p.pressure_tolerance = n.pressure_tolerance();
-  if (n.max_pressure_iterations() != 0) p.max_pressure_iterations = n.max_pressure_iterations();
-  if (n.max_steps() != 0) p.max_steps = n.max_steps();
+  // Unset: the defaults of SloshParams (solvers/slosh/slosh_params.h).
+  p.cfl = unset_or(n.cfl(), p.cfl);
+  p.max_dt = unset_or(n.max_dt(), p.max_dt);
+  p.pressure_tolerance = unset_or(n.pressure_tolerance(), p.pressure_tolerance);
+  p.max_pressure_iterations = unset_or(n.max_pressure_iterations(), p.max_pressure_iterations);
+  p.max_steps = unset_or(n.max_steps(), p.max_steps);
   p.threads = n.threads() > 0 ? n.threads() : 1;
   p.steady_tolerance = n.steady_tolerance();
   p.sample_interval = spec.output().sample_interval();

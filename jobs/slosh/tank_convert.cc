@@ -3,13 +3,16 @@
 #include <numbers>
 #include <set>
 
+#include "solvers/common/physical_constants.h"
+#include "solvers/slosh/slosh_params.h"
+
 namespace fsdyn::jobs::slosh_tank {
 namespace {
 using fsdyn::slosh::CylinderAxis;
 using fsdyn::slosh::CylinderEnds;
 using fsdyn::slosh::SpinUpSpec;
 using fsdyn::slosh::TankShape;
-constexpr double kMaxSize = 100;  // m: a tank larger than this is a unit mistake
+constexpr double kMaxSize = fsdyn::slosh::SloshParams::kMaxContainerSize;  // m: a larger tank is a unit mistake
 
 bool valid_name(const std::string& s) {
   if (s.empty()) return false;
@@ -66,10 +69,14 @@ SpinUpSpec to_spin_up(const fsdyn::v1::SpinUpMotion& m, double gravity) {
   return s;
 }
 
-void validate_spin_up(const fsdyn::v1::SpinUpMotion& m, double tank_radius, FieldViolations& out) {
+void validate_spin_up(const fsdyn::v1::SpinUpMotion& m, double tank_radius, double gravity, FieldViolations& out) {
   if (!fsdyn::v1::SpinUpMotion::Kind_IsValid(m.kind())) out.add("kind", "unknown kind " + std::to_string(m.kind()));
   // The solver-side rules (paths equal the proto field names); gravity is checked by the SloshSpec.
-  fsdyn::slosh::validate_spin_up(to_spin_up(m, 9.80665), tank_radius, out);
+  fsdyn::slosh::validate_spin_up(to_spin_up(m, gravity), tank_radius, out);
+}
+
+void validate_spin_up(const fsdyn::v1::SpinUpMotion& m, double tank_radius, FieldViolations& out) {
+  validate_spin_up(m, tank_radius, kStandardGravity, out);
 }
 
 void validate_wall_sensors(const google::protobuf::RepeatedPtrField<fsdyn::v1::WallSensor>& sensors,

@@ -18,6 +18,9 @@ void validate_sphere(const fsdyn::v1::SphereTank& tank, FieldViolations& out);
 void validate_cylinder(const fsdyn::v1::CylinderTank& tank, FieldViolations& out);
 // tank_radius: the tank's radius for the arm rule (0 skips it).
 void validate_spin_up(const fsdyn::v1::SpinUpMotion& motion, double tank_radius, FieldViolations& out);
+// The same with the gravity (m/s^2) that the run will use; the job validates with it (jobs/slosh_job.cc), so
+// that the validated and the run spin-up are one (the 3-argument form takes standard gravity).
+void validate_spin_up(const fsdyn::v1::SpinUpMotion& motion, double tank_radius, double gravity, FieldViolations& out);
 // Every sensor: name pattern and uniqueness, azimuth range. Paths "[i].name", "[i].azimuth_deg".
 void validate_wall_sensors(const google::protobuf::RepeatedPtrField<fsdyn::v1::WallSensor>& sensors,
                            FieldViolations& out);

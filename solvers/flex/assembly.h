@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "solvers/common/physical_constants.h"
 #include "solvers/flex/flex_model.h"
 
 namespace fsdyn::flex {
@@ -76,7 +77,7 @@ struct AssembledModel {
   Eigen::MatrixXd k;                  // structural stiffness, n x n
   Eigen::MatrixXd m_ee;               // constant elastic mass block, n x n
   double lower_shaft_inertia = 0;
-  double gravity = 9.81;
+  double gravity = kStandardGravity;  // [m/s^2] the model's (FlexModel::gravity)
   bool geometric_stiffening = false;
   double stiffness_damping = 0;
 

@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "solvers/common/field_violations.h"
+#include "solvers/common/physical_constants.h"
 #include "solvers/flex/beam_element.h"
 
 namespace fsdyn::flex {
@@ -64,7 +65,7 @@ struct FlexModel {
   std::vector<RigidBody> bodies;
   std::vector<Joint> joints;
   double lower_shaft_inertia = 3.0e-4;  // [kg m^2] about the spin axis (spec 2.5); only the torque sees it
-  double gravity = 9.81;                // [m/s^2] along -e3
+  double gravity = kStandardGravity;    // [m/s^2] along -e3 (the seed builder sets kSeedGravity)
   bool geometric_stiffening = false;    // add the axial-preload stiffness (spec 1.6, 6.2 R3)
   AttachmentMode attachment = AttachmentMode::kSeed;
   double stiffness_damping = 0;         // [s] beta_K of a viscous matrix C_v = beta_K K (spec 2.4 c_v)

@@ -17,6 +17,7 @@ FlexModel seed_rig(const SeedRigOptions& o) {
   const double lus = o.upper_shaft_length, r_tip = 0.254, l_arm = 0.165, r_root = r_tip - l_arm;
   const double l_rod = 0.29, th_head = 0.019, l_head = 0.104, drop_box = 0.057;
   FlexModel m;
+  m.gravity = kSeedGravity;  // the seed's rounded g (docs/reference/flexible-rig.md)
   m.lower_shaft_inertia = 3.0e-4;
   // Upper shaft: solid cylinder radius 0.0127 from O to L_us (spec 2.5).
   {

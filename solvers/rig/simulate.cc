@@ -12,8 +12,6 @@
 
 namespace fsdyn::rig {
 
-namespace {
-
 std::vector<ChannelInfo> rig_channels() {
   std::vector<ChannelInfo> c = {
       {"psi", "rad", "spin angle of the lower shaft"},
@@ -49,6 +47,8 @@ std::vector<ChannelInfo> rig_channels() {
   };
   return c;
 }
+
+namespace {
 
 // Maps the integrator state to (q, qdot): driven spin keeps 12 states (free coordinates and rates) and takes
 // psi from the profile; free spin keeps all 14.

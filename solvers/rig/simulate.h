@@ -16,6 +16,8 @@
 // REQUIRES: validate(p) found nothing. Thread-safe (no shared state).
 #pragma once
 
+#include <vector>
+
 #include "solvers/common/solver_context.h"
 #include "solvers/rig/rig_params.h"
 
@@ -26,6 +28,9 @@ inline constexpr double kChartLimit = 0.02;  // |cos| below which a chart is tre
 // The initial full state (q, qdot) of p: the relative equilibrium of p's own g and spin rate plus the
 // offsets of p (RigParams "Initial state").
 void initial_state(const RigParams& p, double* q7, double* qd7);
+
+// The channels run_rig records, in the order of its rows (the one list; the job's estimate counts it).
+std::vector<ChannelInfo> rig_channels();
 
 SolverOutcome run_rig(const RigParams& p, SolverContext& ctx);
 

@@ -14,6 +14,7 @@
 
 #include <array>
 
+#include "solvers/common/physical_constants.h"
 #include "solvers/slosh/plic.h"
 #include "solvers/slosh/scalar_profile.h"
 
@@ -29,7 +30,7 @@ struct MotionState {
 
 struct MotionSpec {
   enum class Rotation { kNone, kSpin, kEuler };
-  Vec3 gravity{0, -9.81, 0};  // g_0 in inertial axes (equal to container axes at t = 0)
+  Vec3 gravity{0, -kStandardGravity, 0};  // g_0 in inertial axes (equal to container axes at t = 0)
   // Translational acceleration of the container (kNone) or of the axis point, container components.
   std::array<ScalarProfile, 3> acceleration{};
   Rotation rotation = Rotation::kNone;

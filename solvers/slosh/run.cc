@@ -11,6 +11,7 @@
 #include <omp.h>
 #endif
 
+#include "solvers/slosh/slosh_channels.h"
 #include "solvers/slosh/slosh_solver.h"
 #include "solvers/slosh/vtk_writer.h"
 
@@ -44,37 +45,7 @@ SolverOutcome SloshSolver::run(SolverContext& ctx) {
   if (params_.threads > 0) omp_set_num_threads(params_.threads);
 #endif
   const auto wall0 = std::chrono::steady_clock::now();
-  std::vector<ChannelInfo> ch = {
-      {"dt", "s", "time step"},
-      {"volume", "m^3", "liquid volume"},
-      {"volume_error", "1", "(V - V0) / V0"},
-      {"mass_centre_x", "m", "liquid mass centre"},
-      {"mass_centre_y", "m", "liquid mass centre"},
-      {"mass_centre_z", "m", "liquid mass centre"},
-      {"inertia_xx", "kg m^2", "liquid inertia about its mass centre"},
-      {"inertia_yy", "kg m^2", "liquid inertia about its mass centre"},
-      {"inertia_zz", "kg m^2", "liquid inertia about its mass centre"},
-      {"inertia_xy", "kg m^2", "liquid inertia about its mass centre"},
-      {"inertia_xz", "kg m^2", "liquid inertia about its mass centre"},
-      {"inertia_yz", "kg m^2", "liquid inertia about its mass centre"},
-      {"pressure_force_x", "N", "pressure force on the container"},
-      {"pressure_force_y", "N", "pressure force on the container"},
-      {"pressure_force_z", "N", "pressure force on the container"},
-      {"viscous_force_x", "N", "viscous force on the container"},
-      {"viscous_force_y", "N", "viscous force on the container"},
-      {"viscous_force_z", "N", "viscous force on the container"},
-      {"pressure_moment_x", "N m", "pressure moment about the container origin"},
-      {"pressure_moment_y", "N m", "pressure moment about the container origin"},
-      {"pressure_moment_z", "N m", "pressure moment about the container origin"},
-      {"viscous_moment_x", "N m", "viscous moment about the container origin"},
-      {"viscous_moment_y", "N m", "viscous moment about the container origin"},
-      {"viscous_moment_z", "N m", "viscous moment about the container origin"},
-      {"kinetic_energy", "J", "kinetic energy relative to the container"},
-      {"max_speed", "m/s", "largest relative face velocity"},
-      {"pressure_iterations", "1", "MG-PCG iterations of the last step"},
-  };
-  for (const auto& p : params_.probes) ch.push_back({"probe." + p.name, "m", "free-surface height at the probe"});
-  ctx.declare_channels(ch);
+  ctx.declare_channels(slosh_channels(params_));
   double max_volume_error = 0;
   auto record = [&]() {
     const Diagnostics d = diagnostics();

@@ -56,6 +56,11 @@ void SloshParams::validate(FieldViolations& v) const {
       grid_ok = false;
     }
     if (!v.require_positive(ln[d], h[d])) grid_ok = false;
+    else if (n[d] * h[d] > kMaxContainerSize) {
+      v.add(ln[d], "must be <= " + FieldViolations::format(kMaxContainerSize) + " m (a larger container is a unit mistake; docs/slosh.md \"Ranges\"), got " +
+                       FieldViolations::format(n[d] * h[d]));
+      grid_ok = false;
+    }
   }
   if (grid_ok && double(n[0]) * n[1] * n[2] > double(kMaxCells))
     v.add("grid", "at most " + std::to_string(kMaxCells) + " cells, got " + FieldViolations::format(double(n[0]) * n[1] * n[2]));

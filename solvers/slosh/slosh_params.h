@@ -4,7 +4,7 @@
 // proto field path of fsdyn.v1.SloshSpec (proto/fsdyn/v1/slosh.proto), relative to that message.
 //
 // Conventions: SI units; container frame; the vertical (for fill levels and probes) is y in 2D (nz = 1)
-// and z in 3D. The default gravity (0, -9.81, 0) suits 2D; 3D runs set (0, 0, -9.81).
+// and z in 3D. The default gravity (0, -g_n, 0) suits 2D; 3D runs set (0, 0, -g_n) (g_n: kStandardGravity).
 #pragma once
 
 #include <functional>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "solvers/common/field_violations.h"
+#include "solvers/common/physical_constants.h"
 #include "solvers/slosh/container_motion.h"
 #include "solvers/slosh/geometry/cut_cells.h"
 
@@ -53,8 +54,8 @@ struct Probe {
 struct SloshParams {
   GridBox box;                                 // cells, spacing, origin
   std::optional<CutCellGeometry> geometry;     // curved tanks (issue 6); a box fills the grid when empty
-  Fluid liquid{1000, 1e-3};
-  Fluid gas{1.2, 1.8e-5};
+  Fluid liquid{kWaterDensity, kWaterViscosity};
+  Fluid gas{kAirDensity, kAirViscosity};
   // Surface tension coefficient, N/m (0: none). Height-function curvature, balanced-force CSF and the
   // capillary time-step limit (surface_tension.h); the limit must stay above min_dt on this grid.
   double surface_tension = 0;
@@ -95,6 +96,10 @@ struct SloshParams {
 
   // Limits checked by validate() (and by the job adapter's estimate).
   static constexpr int64_t kMaxCells = 20'000'000;
+  // m: the largest container edge (box length, height, width; tank radius and length). The solver is for
+  // laboratory and vehicle tanks; at 1e308 m the hydrostatic pressure and the first velocity overflow
+  // (docs/slosh.md "Ranges").
+  static constexpr double kMaxContainerSize = 100;
 };
 
 }  // namespace fsdyn::slosh

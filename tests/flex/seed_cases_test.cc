@@ -27,6 +27,7 @@ FlexParams seed_case(double ramp, double tilt, double impulse_time, NewmarkParam
   p.tanks[1].body = "tank2";
   if (impulse_time > 0) p.impulses.push_back({"tank1", Vec3(0, 0, 1.0), Vec3::Zero(), impulse_time, 0});
   p.integrator.newmark = nm;
+  p.integrator.scheme = Scheme::kStaggeredDirect;  // the seed's scheme (the solver's default is MONOLITHIC)
   p.integrator.dt = 0.005;
   p.end_time = 10.0;
   return p;

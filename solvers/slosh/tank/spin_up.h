@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "solvers/common/field_violations.h"
+#include "solvers/common/physical_constants.h"
 #include "solvers/slosh/container_motion.h"
 
 namespace fsdyn::slosh {
@@ -38,7 +39,7 @@ struct SpinUpSpec {
   // Nutation (optional): sinusoidal Euler angles phi_1 (roll about x), phi_2 (pitch about y).
   double roll_amplitude_deg = 0, roll_frequency_hz = 0, roll_phase_deg = 0;    // [deg], [Hz] >= 0, [deg]
   double pitch_amplitude_deg = 0, pitch_frequency_hz = 0, pitch_phase_deg = 0;
-  double gravity = 9.80665;       // [m/s^2] >= 0, along -z
+  double gravity = kStandardGravity;  // [m/s^2] >= 0, along -z
 };
 
 // Appends every violation (paths relative to the SpinUpMotion message; tank_radius 0 skips the arm rule).

@@ -10,16 +10,26 @@
 
 namespace fsdyn::slosh {
 
-SloshParams make_tank_params(const TankRunSpec& s) {
+SloshParams tank_grid_params(const TankRunSpec& s) {
   SloshParams p;
   p.box = bounding_grid(s.shape, s.cells_per_radius, 1);
-  p.geometry = build_cut_cells(s.shape, p.box, {.max_depth = 3, .min_fraction = s.small_cell_fraction});
   p.liquid = s.liquid;
   p.gas = s.gas;
   p.fill.kind = Fill::Kind::kLevel;
   p.fill.level = s.shape.fill_height(s.fill_fraction);
   p.fill.wave_amplitude = s.initial_wave_amplitude;
   p.fill.wave_mode = 1;
+  p.motion = spin_up_motion(s.spin_up, s.end_time);
+  p.end_time = s.end_time;
+  p.cfl = s.cfl;
+  p.threads = s.threads > 0 ? s.threads : 1;
+  p.sample_interval = s.sample_interval;
+  return p;
+}
+
+SloshParams make_tank_params(const TankRunSpec& s) {
+  SloshParams p = tank_grid_params(s);
+  p.geometry = build_cut_cells(s.shape, p.box, {.max_depth = 3, .min_fraction = s.small_cell_fraction});
   // The exact liquid fraction of the open volume for a flat surface (initial_state.h); the solver's own
   // level fill counts the full cell, which differs in cut cells.
   if (s.initial_wave_amplitude == 0)
@@ -29,25 +39,10 @@ SloshParams make_tank_params(const TankRunSpec& s) {
     const SpinUpSpec spin = s.spin_up;
     p.initial_velocity = [spin](const Vec3& x) { return initial_relative_velocity(spin, x); };
   }
-  p.motion = spin_up_motion(s.spin_up, s.end_time);
-  p.end_time = s.end_time;
-  p.cfl = s.cfl;
-  p.threads = s.threads > 0 ? s.threads : 1;
-  p.sample_interval = s.sample_interval;
   return p;
 }
 
-SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  const SloshParams params = make_tank_params(s);
-  SloshSolver solver(params);
-  const CutCellGeometry& geo = *params.geometry;
-  const ContainerMotion motion(params.motion);
-  const bool sphere = s.shape.kind() == TankKind::kSphere;
-  const double omega_f = final_spin_rate(s.spin_up);
-  const SteadyParaboloid steady = SteadyParaboloid::from_rig(omega_f, s.shape.reference_length(), s.spin_up.arm,
-                                                             std::max(s.spin_up.gravity, 1e-12), s.fill_fraction);
-
+std::vector<ChannelInfo> tank_channels(const TankRunSpec& s) {
   std::vector<ChannelInfo> ch = {{"spin_rate", "rad/s", "spin rate Omega(t) about the vertical"}};
   for (const auto& x : s.sensors) {
     ch.push_back({"h_wall." + x.name, "1", "free-surface height / R at the wall"});
@@ -61,7 +56,21 @@ SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
                      : name.starts_with("force") ? "N" : name.starts_with("moment") ? "N m" : "1";
     ch.push_back({name, unit, name.starts_with("parab") ? "|z - z_paraboloid| / R at the final spin rate" : "diagnostic"});
   }
-  ctx.declare_channels(ch);
+  return ch;
+}
+
+SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const SloshParams params = make_tank_params(s);
+  SloshSolver solver(params);
+  const CutCellGeometry& geo = *params.geometry;
+  const ContainerMotion motion(params.motion);
+  const bool sphere = s.shape.kind() == TankKind::kSphere;
+  const double omega_f = final_spin_rate(s.spin_up);
+  const SteadyParaboloid steady = SteadyParaboloid::from_rig(omega_f, s.shape.reference_length(), s.spin_up.arm,
+                                                             std::max(s.spin_up.gravity, 1e-12), s.fill_fraction);
+
+  ctx.declare_channels(tank_channels(s));
 
   double max_volume_error = 0;
   std::vector<double> last_inside(s.sensors.size(), 0.0);

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "solvers/common/physical_constants.h"
 #include "solvers/common/solver_context.h"
 #include "solvers/slosh/geometry/tank_shape.h"
 #include "solvers/slosh/slosh_params.h"
@@ -34,7 +35,7 @@ struct TankRunSpec {
   double initial_wave_amplitude = 0;
   SpinUpSpec spin_up;
   Fluid liquid{1260, 1260 * 1.18e-3};         // glycerin (spec 9 item 25): rho 1260, nu 1.18e-3 m^2/s
-  Fluid gas{1.2, 1.8e-5};                     // air
+  Fluid gas{kAirDensity, kAirViscosity};     // air
   int cells_per_radius = 16;                  // [-] grid: cubic cells, R / cells_per_radius
   // [-] cut cells with a smaller open fraction are closed: tiny cells destabilise the flow solver
   // (solvers/slosh/REQUESTS.md item 6); 0.01 changes the sphere's volume by < 3e-4 at 8 cells per radius.
@@ -52,6 +53,13 @@ struct TankRunSpec {
 // The flow solver's parameters for this run, with its initial state (exact flat fill in the cut cells,
 // the impulsive spin-up's relative velocity).
 SloshParams make_tank_params(const TankRunSpec& spec);
+
+// The same without the cut-cell geometry and the initial state (cheap): grid, fluids, fill, motion, numerics.
+// Enough for an estimate (jobs/slosh_job.cc) and the base of make_tank_params.
+SloshParams tank_grid_params(const TankRunSpec& spec);
+
+// The channels run_tank records, in the order of its rows (the one list; the job's estimate counts it).
+std::vector<ChannelInfo> tank_channels(const TankRunSpec& spec);
 
 SolverOutcome run_tank(const TankRunSpec& spec, SolverContext& ctx);
 

@@ -19,6 +19,7 @@
 #include <array>
 #include <span>
 
+#include "solvers/common/physical_constants.h"
 #include "solvers/slosh/geometry/cut_cells.h"
 #include "solvers/slosh/geometry/tank_shape.h"
 #include "solvers/slosh/tank/steady_paraboloid.h"
@@ -31,7 +32,7 @@ struct FlowSnapshot {
   std::span<const double> liquid_fraction;              // [cells] in [0, 1], of the open volume
   std::span<const double> pressure;                     // [cells] Pa, full pressure (optional)
   std::array<std::span<const double>, 3> face_velocity; // [d-faces] m/s relative, GridBox face order (optional)
-  double liquid_density = 1000, gas_density = 1.2;      // kg/m^3
+  double liquid_density = kWaterDensity, gas_density = kAirDensity;      // kg/m^3
   double liquid_viscosity = 1e-3, gas_viscosity = 1.8e-5;  // Pa s
 };
 
