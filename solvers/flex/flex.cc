@@ -1,9 +1,9 @@
 #include "solvers/flex/flex.h"
 
-#include <chrono>
 #include <cmath>
 #include <regex>
 
+#include "solvers/common/run_driver.h"
 #include "solvers/flex/assembly.h"
 #include "solvers/flex/modal.h"
 
@@ -199,7 +199,7 @@ SolverOutcome run_modal(const FlexParams& p, const AssembledModel& am, std::vect
 }  // namespace
 
 SolverOutcome run(const FlexParams& p, SolverContext& ctx) {
-  const auto wall0 = std::chrono::steady_clock::now();
+  RunDriver driver(ctx, p.end_time, 0);  // fixed steps: the driver's stop, progress and wall time
   // Coupled liquids are built first: their mass properties enter the preload like a frozen liquid's.
   std::vector<std::unique_ptr<LiquidModel>> coupled(p.tanks.size());
   for (std::size_t i = 0; i < p.tanks.size(); ++i)
@@ -368,7 +368,6 @@ SolverOutcome run(const FlexParams& p, SolverContext& ctx) {
       ctx.set_summary({tr.name + ".final_radial", u.dot(tr.radial), "", "m"});
     }
     ctx.set_summary({"end_time", t, "", "s"});
-    ctx.set_summary({"wall_time", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(), "", "s"});
   };
   const double size = [&] {
     double s = 1.0;
@@ -376,9 +375,9 @@ SolverOutcome run(const FlexParams& p, SolverContext& ctx) {
     return s;
   }();
   for (step = 1; step <= steps; ++step) {
-    if (ctx.stop_requested()) {
+    if (driver.should_stop(it.time(), step - 1)) {
       finish_summary(it.time());
-      return SolverOutcome::stopped(step - 1, it.time());
+      return driver.finish(driver.outcome());
     }
     const double tn = step * dt;
     Eigen::VectorXd qguess = it.q();
@@ -389,25 +388,25 @@ SolverOutcome run(const FlexParams& p, SolverContext& ctx) {
     if (blown) {
       if (ok) emit();
       finish_summary(it.time());
-      return SolverOutcome::diverged("state left the finite range (elastic coordinate > 10 model sizes or rate > 1e4 rad/s)",
-                                     step, it.time());
+      return driver.finish(SolverOutcome::diverged(
+          "state left the finite range (elastic coordinate > 10 model sizes or rate > 1e4 rad/s)", step, it.time()));
     }
     for (auto& t : tanks) {
       t.liquid->advance(kinematics(am, it, t), dt);
       if (const std::string f = t.liquid->failure(); !f.empty()) {
         emit();
         finish_summary(it.time());
-        return SolverOutcome::diverged("liquid of tank '" + t.name + "': " + f, step, it.time());
+        return driver.finish(SolverOutcome::diverged("liquid of tank '" + t.name + "': " + f, step, it.time()));
       }
     }
     if (it.time() + 1e-9 * dt >= next_out || step == steps) {
       emit();
       next_out += out_dt;
     }
-    ctx.report_progress(it.time(), double(step) / double(steps), step);
+    driver.progress(it.time(), step);
   }
   finish_summary(it.time());
-  return SolverOutcome::completed(steps, it.time());
+  return driver.finish(SolverOutcome::completed(steps, it.time()));
 }
 
 }  // namespace fsdyn::flex

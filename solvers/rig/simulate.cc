@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solvers/common/dormand_prince.h"
+#include "solvers/common/run_driver.h"
 #include "solvers/rig/equilibrium.h"
 #include "solvers/rig/rig_model.h"
 
@@ -190,8 +191,10 @@ SolverOutcome run_rig(const RigParams& p, SolverContext& ctx) {
   Eigen::VectorXd xs(n);
   const double t_end = p.end_time;
 
+  // Dense output: the samples do not constrain the steps, so the driver gives the stop and progress parts.
+  RunDriver driver(ctx, t_end, 0);
   while (ode.t() < t_end) {
-    if (ctx.stop_requested()) return finish(SolverOutcome::stopped(steps, ode.t()));
+    if (driver.should_stop(ode.t(), steps)) return finish(driver.outcome());
     const OdeStepStatus st = ode.step(t_end);
     if (st != OdeStepStatus::kOk)
       return finish(SolverOutcome::diverged("integration failed at t = " + std::to_string(ode.t()) + " s: " +
@@ -239,7 +242,7 @@ SolverOutcome run_rig(const RigParams& p, SolverContext& ctx) {
     }
     if (!ode.x().allFinite())
       return finish(SolverOutcome::diverged("non-finite state", steps, ode.t()));
-    ctx.report_progress(ode.t(), ode.t() / t_end, steps);
+    driver.progress(ode.t(), steps);
   }
   return finish(SolverOutcome::completed(steps, ode.t()));
 }

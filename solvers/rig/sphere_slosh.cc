@@ -6,30 +6,21 @@
 
 #include <Eigen/Dense>
 
+#include "solvers/common/gauss_legendre.h"
+
 namespace fsdyn::rig {
 
 namespace {
 
-// Gauss-Legendre nodes and weights on [0, 1] (Newton on P_n, Golub-Welsch-free classic recipe).
+// Gauss-Legendre nodes and weights mapped to [0, 1]: x = (1 - z) / 2, w = w_z / 2 (solvers/common/gauss_legendre.h;
+// Newton to 1e-15, the tolerance this model was measured with).
 void gauss_legendre(int n, std::vector<double>* x, std::vector<double>* w) {
+  const GaussLegendreRule rule = fsdyn::gauss_legendre(n, 1e-15);
   x->resize(n);
   w->resize(n);
   for (int i = 0; i < n; ++i) {
-    double t = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5)), dp = 1;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = t;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (t * p1 - p0) / (t * t - 1);
-      const double dt = p1 / dp;
-      t -= dt;
-      if (std::abs(dt) < 1e-15) break;
-    }
-    (*x)[i] = 0.5 * (1 - t);
-    (*w)[i] = 1.0 / ((1 - t * t) * dp * dp);  // = 2 / ((1 - t^2) P_n'^2) / 2 for [0, 1]
+    (*x)[i] = 0.5 * (1 - rule.nodes[i]);
+    (*w)[i] = rule.weights[i] / 2;
   }
 }
 

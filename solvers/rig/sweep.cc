@@ -11,6 +11,7 @@
 #include <map>
 #include <thread>
 
+#include "solvers/common/run_driver.h"
 #include "solvers/rig/equilibrium.h"
 #include "solvers/rig/simulate.h"
 #include "solvers/rig/stability.h"
@@ -199,16 +200,16 @@ std::string sweep_csv(const SweepParams& s, const std::vector<SweepPoint>& pts) 
 
 SolverOutcome run_sweep(const SweepParams& s, SolverContext& ctx) {
   const int64_t n = point_count(s);
-  const auto t0 = std::chrono::steady_clock::now();
+  // The points are the run's "time": progress done / n, a stop between points, the wall time.
+  RunDriver driver(ctx, static_cast<double>(n), 0);
   bool stopped = false;
   const std::vector<SweepPoint> pts = evaluate_all(
       s,
       [&](int64_t done) {
-        ctx.report_progress(static_cast<double>(done), static_cast<double>(done) / n, done);
-        return ctx.stop_requested();
+        driver.progress(static_cast<double>(done), done);
+        return driver.should_stop(static_cast<double>(done), done);
       },
       &stopped);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::vector<ChannelInfo> ch;
   for (std::size_t a = 0; a < s.axes.size(); ++a)
@@ -243,7 +244,6 @@ SolverOutcome run_sweep(const SweepParams& s, SolverContext& ctx) {
   ctx.set_summary({"stable_points", static_cast<double>(counts[1]), "", "1"});
   ctx.set_summary({"marginal_points", static_cast<double>(counts[2]), "", "1"});
   ctx.set_summary({"unstable_points", static_cast<double>(counts[3]), "", "1"});
-  ctx.set_summary({"wall_time", wall, "", "s"});
   // One-parameter sweeps: where the verdict first changes (linear interpolation of max_real_part).
   if (s.axes.size() == 1 && !stopped) {
     for (int64_t i = 1; i < n; ++i)
@@ -259,8 +259,8 @@ SolverOutcome run_sweep(const SweepParams& s, SolverContext& ctx) {
     std::ofstream f(ctx.artifact_dir() + "/sweep.csv");
     f << sweep_csv(s, pts);
   }
-  if (stopped) return SolverOutcome::stopped(0, 0);
-  return SolverOutcome::completed(n, static_cast<double>(n));
+  if (stopped) return driver.finish(SolverOutcome::stopped(0, 0));
+  return driver.finish(SolverOutcome::completed(n, static_cast<double>(n)));
 }
 
 }  // namespace fsdyn::rig

@@ -3,7 +3,7 @@
 // field_interval, progress, stop, and the FAILED outcomes of issue 5 item 4 (divergence, time-step
 // underflow), which record the last computed state and keep its fields.
 #include <algorithm>
-#include <chrono>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 
@@ -11,6 +11,7 @@
 #include <omp.h>
 #endif
 
+#include "solvers/common/run_driver.h"
 #include "solvers/slosh/slosh_channels.h"
 #include "solvers/slosh/slosh_solver.h"
 #include "solvers/slosh/vtk_writer.h"
@@ -41,10 +42,10 @@ void SloshSolver::write_fields(SolverContext& ctx, int index,
 }
 
 SolverOutcome SloshSolver::run(SolverContext& ctx) {
+  RunDriver driver(ctx, params_.end_time, params_.sample_interval);  // from the start: wall_time includes the setup
 #ifdef _OPENMP
   if (params_.threads > 0) omp_set_num_threads(params_.threads);
 #endif
-  const auto wall0 = std::chrono::steady_clock::now();
   ctx.declare_channels(slosh_channels(params_));
   double max_volume_error = 0;
   auto record = [&]() {
@@ -66,23 +67,29 @@ SolverOutcome SloshSolver::run(SolverContext& ctx) {
   const bool want_fields = params_.field_interval > 0 && !ctx.artifact_dir().empty();
   record();
   if (want_fields) write_fields(ctx, field_index++, fields);
-  double next_sample = params_.sample_interval > 0 ? params_.sample_interval : 0;
+  // Steady once max |du/dt| L / U^2 falls below steady_tolerance (SloshParams::steady_tolerance).
+  auto steady_since = [&](const std::array<std::vector<double>, 3>& u_before, double dt) {
+    double change = 0;
+    for (int d = 0; d < grid_.dim(); ++d)
+      for (std::size_t f = 0; f < u_[d].size(); ++f) change = std::max(change, std::abs(u_[d][f] - u_before[d][f]));
+    double lmax = 0;
+    for (int d = 0; d < grid_.dim(); ++d) lmax = std::max(lmax, grid_.n(d) * grid_.h(d));
+    const double us = velocity_scale();
+    return change / dt * lmax / (us * us) < params_.steady_tolerance;
+  };
   double next_field = params_.field_interval;
-  const double T = params_.end_time;
+  const double field_tolerance = RunDriver::kLandingTolerance * std::max(1.0, params_.end_time);
   SolverOutcome outcome = SolverOutcome::completed(0, 0);
-  bool done = false;
   int64_t total_pressure_iterations = 0;
-  while (!done) {
-    if (t_ >= T * (1 - 1e-12)) { outcome = SolverOutcome::completed(step_, t_); break; }
-    if (ctx.stop_requested()) { outcome = SolverOutcome::stopped(step_, t_); break; }
+  while (true) {
+    const std::optional<double> next = driver.next_step(t_, step_);
+    if (!next) { outcome = driver.outcome(); break; }
     if (step_ >= params_.max_steps) {
       outcome = SolverOutcome::failed("STEP_LIMIT", "max_steps reached before end_time", step_, t_);
       break;
     }
-    double limit = T - t_;
-    if (params_.sample_interval > 0) limit = std::min(limit, next_sample - t_);
-    if (want_fields) limit = std::min(limit, next_field - t_);
-    limit = std::max(limit, 1e-14);
+    double limit = *next;
+    if (want_fields) limit = std::max(std::min(limit, next_field - t_), RunDriver::kMinLandingStep);
     std::array<std::vector<double>, 3> u_before;
     if (params_.steady_tolerance > 0) u_before = u_;
     if (!step(limit)) {
@@ -97,41 +104,28 @@ SolverOutcome SloshSolver::run(SolverContext& ctx) {
       break;
     }
     total_pressure_iterations += info_.pressure_iterations;
-    const bool at_end = t_ >= T * (1 - 1e-12);
-    if (params_.sample_interval <= 0 || t_ >= next_sample - 1e-12 * std::max(1.0, T) || at_end) {
-      record();
-      while (params_.sample_interval > 0 && next_sample <= t_ + 1e-12 * std::max(1.0, T)) next_sample += params_.sample_interval;
-    }
-    if (want_fields && (t_ >= next_field - 1e-12 * std::max(1.0, T) || at_end)) {
+    if (driver.sample_due(t_)) record();
+    if (want_fields && (t_ >= next_field - field_tolerance || driver.at_end(t_))) {
       write_fields(ctx, field_index++, fields);
-      while (next_field <= t_ + 1e-12 * std::max(1.0, T)) next_field += params_.field_interval;
+      while (next_field <= t_ + field_tolerance) next_field += params_.field_interval;
     }
-    ctx.report_progress(t_, std::min(1.0, t_ / T), step_);
-    if (params_.steady_tolerance > 0) {
-      double change = 0;
-      for (int d = 0; d < grid_.dim(); ++d)
-        for (std::size_t f = 0; f < u_[d].size(); ++f) change = std::max(change, std::abs(u_[d][f] - u_before[d][f]));
-      double lmax = 0;
-      for (int d = 0; d < grid_.dim(); ++d) lmax = std::max(lmax, grid_.n(d) * grid_.h(d));
-      const double us = velocity_scale();
-      if (change / info_.dt * lmax / (us * us) < params_.steady_tolerance) {
-        record();
-        ctx.set_summary({"steady", t_, "", "s"});
-        outcome = SolverOutcome::completed(step_, t_);
-        done = true;
-      }
+    driver.progress(t_, step_);
+    if (params_.steady_tolerance > 0 && steady_since(u_before, info_.dt)) {
+      record();
+      ctx.set_summary({"steady", t_, "", "s"});
+      outcome = SolverOutcome::completed(step_, t_);
+      break;
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall = driver.wall_seconds();
   ctx.set_summary({"steps", double(step_), "", "1"});
   ctx.set_summary({"end_time", t_, "", "s"});
-  ctx.set_summary({"wall_time", wall, "", "s"});
   ctx.set_summary({"cells", double(grid_.cell_count()), "", "1"});
   ctx.set_summary({"us_per_cell_step", step_ > 0 ? wall * 1e6 / (double(step_) * grid_.cell_count()) : 0.0, "", "us"});
   ctx.set_summary({"max_volume_error", max_volume_error, "", "1"});
   ctx.set_summary({"mean_pressure_iterations", step_ > 0 ? double(total_pressure_iterations) / step_ : 0.0, "", "1"});
   if (!fields.empty()) ctx.set_summary({"fields", 0, params_.field_prefix + ".pvd", ""});
-  return outcome;
+  return driver.finish(outcome);
 }
 
 }  // namespace fsdyn::slosh

@@ -1,9 +1,9 @@
 // run_swim: the Swimmer driven into a SolverContext (channels, samples, summary, progress, stop).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
+#include "solvers/common/run_driver.h"
 #include "solvers/swim/swim.h"
 
 namespace fsdyn::swim {
@@ -90,7 +90,7 @@ struct Recorder {
 }  // namespace
 
 SolverOutcome run_swim(const SwimParams& p, SolverContext& ctx) {
-  const auto wall0 = std::chrono::steady_clock::now();
+  RunDriver driver(ctx, p.end_time, 0);  // fixed steps: the driver's stop, progress and wall time
   Swimmer sw(p);
   ctx.declare_channels(swim_channels(p.elements));
   Recorder rec{sw, ctx, 0.0, std::numbers::pi, Vec2::Zero(), Vec2::Zero(), {}};
@@ -111,8 +111,8 @@ SolverOutcome run_swim(const SwimParams& p, SolverContext& ctx) {
   int64_t last_recorded = 0;
   SolverOutcome outcome = SolverOutcome::completed(steps, steps * p.time_step);
   for (int64_t s = 0; s < steps; ++s) {
-    if (ctx.stop_requested()) {
-      outcome = SolverOutcome::stopped(sw.step_index(), sw.time());
+    if (driver.should_stop(sw.time(), sw.step_index())) {
+      outcome = driver.outcome();
       break;
     }
     if (!sw.step()) {
@@ -147,8 +147,7 @@ SolverOutcome run_swim(const SwimParams& p, SolverContext& ctx) {
       rec.record();
       last_recorded = sw.step_index();
     }
-    ctx.report_progress(sw.time(), static_cast<double>(sw.step_index()) / static_cast<double>(steps),
-                        sw.step_index());
+    driver.progress(sw.time(), sw.step_index());
   }
   const double t = std::max(sw.time(), 1e-300);
   const Vec2 disp = sw.centre_of_mass() - com0;
@@ -170,9 +169,7 @@ SolverOutcome run_swim(const SwimParams& p, SolverContext& ctx) {
   ctx.set_summary({"max_joint_angle_tail_half", max_psi_tail, "", "rad"});
   ctx.set_summary({"model", 0, p.variant == LagrangianVariant::kPaper ? "paper mode, paper-faithful L_d"
                                                                        : "paper mode, angle variant", ""});
-  ctx.set_summary({"wall_time", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(),
-                   "", "s"});
-  return outcome;
+  return driver.finish(outcome);
 }
 
 }  // namespace fsdyn::swim

@@ -7,31 +7,10 @@
 
 #include <Eigen/Dense>
 
+#include "solvers/common/gauss_legendre.h"
+
 namespace fsdyn::slosh {
 namespace {
-
-// Gauss-Legendre nodes and weights on [-1, 1] by Newton iteration on P_n.
-void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
-  x.resize(n);
-  w.resize(n);
-  for (int i = 0; i < n; ++i) {
-    double z = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5)), dp = 0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = z;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (z * p1 - p0) / (z * z - 1);
-      const double dz = p1 / dp;
-      z -= dz;
-      if (std::abs(dz) < 1e-16) break;
-    }
-    x[i] = z;
-    w[i] = 2 / ((1 - z * z) * dp * dp);
-  }
-}
 
 // Associated Legendre P_n^m(mu) for n = m .. m + count - 1 (Condon-Shortley phase omitted: signs cancel in
 // the Ritz matrices) and (1 - mu^2) dP_n^m/dmu = n mu P_n^m - (n + m) P_{n-1}^m.
@@ -58,7 +37,9 @@ std::vector<double> half_sphere_sloshing_eigenvalues(int m, int count, int basis
   assert(m >= 1 && count >= 1 && basis_size >= 2 * count);
   const int nb = basis_size;
   std::vector<double> gx, gw;
-  gauss_legendre(2 * (m + nb) + 16, gx, gw);
+  const GaussLegendreRule rule = gauss_legendre(2 * (m + nb) + 16);  // solvers/common/gauss_legendre.h
+  gx = rule.nodes;
+  gw = rule.weights;
   Eigen::MatrixXd k = Eigen::MatrixXd::Zero(nb, nb), mass = Eigen::MatrixXd::Zero(nb, nb);
   std::vector<double> p, dps2, p0, d0;
   for (std::size_t q = 0; q < gx.size(); ++q) {

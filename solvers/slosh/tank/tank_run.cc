@@ -1,7 +1,9 @@
 #include "solvers/slosh/tank/tank_run.h"
 
-#include <chrono>
 #include <cmath>
+#include <optional>
+
+#include "solvers/common/run_driver.h"
 
 #include "solvers/slosh/geometry/cut_cell_builder.h"
 #include "solvers/slosh/slosh_solver.h"
@@ -60,7 +62,7 @@ std::vector<ChannelInfo> tank_channels(const TankRunSpec& s) {
 }
 
 SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
-  const auto wall0 = std::chrono::steady_clock::now();
+  RunDriver driver(ctx, s.end_time, s.sample_interval);  // from the start: wall_time includes the setup
   const SloshParams params = make_tank_params(s);
   SloshSolver solver(params);
   const CutCellGeometry& geo = *params.geometry;
@@ -97,42 +99,36 @@ SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
     ctx.record(solver.time(), row);
   };
 
+  // The summary of every ending.
+  auto finish = [&](SolverOutcome outcome) {
+    ctx.set_summary({"steps", double(solver.steps()), "", "1"});
+    ctx.set_summary({"cells", double(params.box.cell_count()), "", "1"});
+    ctx.set_summary({"max_volume_error", max_volume_error, "", "1"});
+    for (std::size_t i = 0; i < s.sensors.size(); ++i) {
+      ctx.set_summary({"final_h_inside." + s.sensors[i].name, last_inside[i], "", "1"});
+      if (sphere)
+        ctx.set_summary({"steady_h_inside." + s.sensors[i].name,
+                         steady.wall_height(s.sensors[i].azimuth_rad, 1 - 2.0 / s.cells_per_radius), "", "1"});
+    }
+    return outcome;
+  };
   record();
-  const double end = s.end_time;
-  double next_sample = s.sample_interval;
-  SolverOutcome out = SolverOutcome::completed(0, 0);
-  while (true) {
-    if (solver.time() >= end * (1 - 1e-12)) { out = SolverOutcome::completed(solver.steps(), solver.time()); break; }
-    if (ctx.stop_requested()) { out = SolverOutcome::stopped(solver.steps(), solver.time()); break; }
-    const double limit = std::max(1e-14, std::min(end - solver.time(), next_sample - solver.time()));
-    if (!solver.step(limit)) {
+  while (const std::optional<double> next = driver.next_step(solver.time(), solver.steps())) {
+    if (!solver.step(*next)) {
       record();
+      SolverOutcome out;
       if (solver.failure_reason() == "SOLVER_DIVERGED")
         out = SolverOutcome::diverged(solver.failure_message() + " at step " + std::to_string(solver.steps()) +
                                           ", t = " + std::to_string(solver.time()) + " s",
                                       solver.steps(), solver.time());
       else
         out = SolverOutcome::failed(solver.failure_reason(), solver.failure_message(), solver.steps(), solver.time());
-      break;
+      return finish(driver.finish(out));
     }
-    if (solver.time() >= next_sample - 1e-12 * std::max(1.0, end) || solver.time() >= end * (1 - 1e-12)) {
-      record();
-      while (next_sample <= solver.time() + 1e-12 * std::max(1.0, end)) next_sample += s.sample_interval;
-    }
-    ctx.report_progress(solver.time(), std::min(1.0, solver.time() / end), solver.steps());
+    if (driver.sample_due(solver.time())) record();
+    driver.progress(solver.time(), solver.steps());
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  ctx.set_summary({"steps", double(solver.steps()), "", "1"});
-  ctx.set_summary({"cells", double(params.box.cell_count()), "", "1"});
-  ctx.set_summary({"wall_time", wall, "", "s"});
-  ctx.set_summary({"max_volume_error", max_volume_error, "", "1"});
-  for (std::size_t i = 0; i < s.sensors.size(); ++i) {
-    ctx.set_summary({"final_h_inside." + s.sensors[i].name, last_inside[i], "", "1"});
-    if (sphere)
-      ctx.set_summary({"steady_h_inside." + s.sensors[i].name,
-                       steady.wall_height(s.sensors[i].azimuth_rad, 1 - 2.0 / s.cells_per_radius), "", "1"});
-  }
-  return out;
+  return finish(driver.finish(driver.outcome()));
 }
 
 }  // namespace fsdyn::slosh
