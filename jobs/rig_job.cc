@@ -11,10 +11,7 @@
 #include "jobs/kinds.h"
 #include "jobs/prepare.h"
 #include "jobs/rig/spec_convert.h"
-#include "solvers/rig/equilibrium.h"
-#include "solvers/rig/simulate.h"
-#include "solvers/rig/stability.h"
-#include "solvers/rig/sweep.h"
+#include "solvers/rig/rig.h"
 
 namespace fsdyn::jobs {
 
