@@ -126,6 +126,7 @@ TEST(Integrator, I5CollarModeIsPlainNewmark) {
     qdd << 0, 0, v.accel;
   };
   IntegratorOptions o;
+  o.scheme = Scheme::kStaggeredDirect;  // the seed's one-solve scheme (the default became MONOLITHIC)
   o.dt = 0.005;
   FlexIntegrator in(am, o, dm);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(3 + am.n), qd = q;
