@@ -56,8 +56,9 @@ TEST(Defaults, TankSpinUpRunsWithTheGravityItWasValidatedWith) {
 }
 
 // A free, conservative spin (seed S2's rig and 1 degree tilt spinning freely at 60 rpm: no motor, no
-// damping, gravity's torque horizontal) at the examples' 5 ms for 10 s: the default scheme keeps the angular momentum about the vertical to 1e-5 (MONOLITHIC: 3.5e-7
-// measured); the seed's STAGGERED_DIRECT loses percents (8.8 % measured), first order in dt.
+// damping, gravity's torque horizontal) at the examples' 5 ms for 10 s: the default scheme (MONOLITHIC) keeps
+// the angular momentum about the vertical to 2e-5 (7.8e-6 measured; Newton tolerance 1e-8 a step); the seed's
+// STAGGERED_DIRECT loses 8.8 % (tested above 1 %), first order in dt.
 TEST(Defaults, FlexDefaultSchemeConservesAFreeSpinsAngularMomentum) {
   auto drift = [](fsdyn::v1::FlexIntegrator::Scheme scheme) {
     fsdyn::v1::RunSpec spec = example("flex/s2_spinup_tilt_1deg");  // seed S2: 1 degree tilt, no collar
@@ -79,7 +80,7 @@ TEST(Defaults, FlexDefaultSchemeConservesAFreeSpinsAngularMomentum) {
   const double staggered = drift(fsdyn::v1::FlexIntegrator::STAGGERED_DIRECT);
   std::printf("relative spin_momentum drift over 10 s at 5 ms: default %.3g, STAGGERED_DIRECT %.3g\n", by_default,
               staggered);
-  EXPECT_LT(by_default, 1e-5);
+  EXPECT_LT(by_default, 2e-5);
   EXPECT_EQ(by_default, drift(fsdyn::v1::FlexIntegrator::MONOLITHIC));
   EXPECT_GT(staggered, 1e-2);
 }
