@@ -29,7 +29,7 @@ namespace fsdyn::flex {
 enum class Scheme { kStaggeredDirect, kStaggeredIterative, kMonolithic };
 
 struct IntegratorOptions {
-  // Monolithic by default: it conserves a free spin's angular momentum to 1e-6 where the seed's staggered
+  // Monolithic by default: it keeps a free spin's angular momentum to 7.8e-6 where the seed's staggered
   // direct scheme loses 8.8 % in 10 s at 5 ms (first order in dt; docs/flex.md "Schemes").
   Scheme scheme = Scheme::kMonolithic;
   NewmarkParameters newmark{0.25, 0.5};  // (beta, gamma): the seed's (0.25, 0.5) or (0.3025, 0.6)
