@@ -11,6 +11,7 @@
 #include <map>
 #include <thread>
 
+#include "solvers/common/run_driver.h"
 #include "solvers/rig/equilibrium.h"
 #include "solvers/rig/simulate.h"
 #include "solvers/rig/stability.h"
@@ -199,17 +200,17 @@ std::string sweep_csv(const SweepParams& s, const std::vector<SweepPoint>& pts) 
 
 SolverOutcome run_sweep(const SweepParams& s, SolverContext& ctx) {
   const int64_t n = point_count(s);
-  const auto t0 = std::chrono::steady_clock::now();
+  // The points are the run's "time": progress done / n, a stop between points, the wall time.
+  RunDriver driver(ctx, static_cast<double>(n), 0);
   bool stopped = false;
   const std::vector<SweepPoint> pts = evaluate_all(
       s,
       [&](int64_t done) {
-        ctx.report_progress(static_cast<double>(done), static_cast<double>(done) / n, done);
-        return ctx.stop_requested();
+        driver.progress(static_cast<double>(done), done);
+        return driver.should_stop(static_cast<double>(done), done);
       },
       &stopped);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return record_sweep(s, pts, wall, stopped, ctx);
+  return record_sweep(s, pts, driver.wall_seconds(), stopped, ctx);
 }
 
 int64_t sweep_point_count(const SweepParams& s) { return point_count(s); }

@@ -1,8 +1,10 @@
 #include "solvers/slosh/tank/tank_run.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <optional>
+
+#include "solvers/common/run_driver.h"
 
 #include "solvers/slosh/geometry/cut_cell_builder.h"
 #include "solvers/slosh/slosh_solver.h"
@@ -11,16 +13,26 @@
 
 namespace fsdyn::slosh {
 
-SloshParams make_tank_params(const TankRunSpec& s) {
+SloshParams tank_grid_params(const TankRunSpec& s) {
   SloshParams p;
   p.box = bounding_grid(s.shape, s.cells_per_radius, 1);
-  p.geometry = build_cut_cells(s.shape, p.box, {.max_depth = 3, .min_fraction = s.small_cell_fraction});
   p.liquid = s.liquid;
   p.gas = s.gas;
   p.fill.kind = Fill::Kind::kLevel;
   p.fill.level = s.shape.fill_height(s.fill_fraction);
   p.fill.wave_amplitude = s.initial_wave_amplitude;
   p.fill.wave_mode = 1;
+  p.motion = spin_up_motion(s.spin_up, s.end_time);
+  p.end_time = s.end_time;
+  p.cfl = s.cfl;
+  p.threads = std::max(s.threads, 0);  // 0: automatic (thread_policy.h)
+  p.sample_interval = s.sample_interval;
+  return p;
+}
+
+SloshParams make_tank_params(const TankRunSpec& s) {
+  SloshParams p = tank_grid_params(s);
+  p.geometry = build_cut_cells(s.shape, p.box, {.max_depth = 3, .min_fraction = s.small_cell_fraction});
   // The exact liquid fraction of the open volume for a flat surface (initial_state.h); the solver's own
   // level fill counts the full cell, which differs in cut cells.
   if (s.initial_wave_amplitude == 0)
@@ -30,25 +42,10 @@ SloshParams make_tank_params(const TankRunSpec& s) {
     const SpinUpSpec spin = s.spin_up;
     p.initial_velocity = [spin](const Vec3& x) { return initial_relative_velocity(spin, x); };
   }
-  p.motion = spin_up_motion(s.spin_up, s.end_time);
-  p.end_time = s.end_time;
-  p.cfl = s.cfl;
-  p.threads = std::max(s.threads, 0);  // 0: automatic (thread_policy.h)
-  p.sample_interval = s.sample_interval;
   return p;
 }
 
-SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  const SloshParams params = make_tank_params(s);
-  SloshSolver solver(params);
-  const CutCellGeometry& geo = *params.geometry;
-  const ContainerMotion motion(params.motion);
-  const bool sphere = s.shape.kind() == TankKind::kSphere;
-  const double omega_f = final_spin_rate(s.spin_up);
-  const SteadyParaboloid steady = SteadyParaboloid::from_rig(omega_f, s.shape.reference_length(), s.spin_up.arm,
-                                                             std::max(s.spin_up.gravity, 1e-12), s.fill_fraction);
-
+std::vector<ChannelInfo> tank_channels(const TankRunSpec& s) {
   std::vector<ChannelInfo> ch = {{"spin_rate", "rad/s", "spin rate Omega(t) about the vertical"}};
   for (const auto& x : s.sensors) {
     ch.push_back({"h_wall." + x.name, "1", "free-surface height / R at the wall"});
@@ -62,7 +59,21 @@ SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
                      : name.starts_with("force") ? "N" : name.starts_with("moment") ? "N m" : "1";
     ch.push_back({name, unit, name.starts_with("parab") ? "|z - z_paraboloid| / R at the final spin rate" : "diagnostic"});
   }
-  ctx.declare_channels(ch);
+  return ch;
+}
+
+SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
+  RunDriver driver(ctx, s.end_time, s.sample_interval);  // from the start: wall_time includes the setup
+  const SloshParams params = make_tank_params(s);
+  SloshSolver solver(params);
+  const CutCellGeometry& geo = *params.geometry;
+  const ContainerMotion motion(params.motion);
+  const bool sphere = s.shape.kind() == TankKind::kSphere;
+  const double omega_f = final_spin_rate(s.spin_up);
+  const SteadyParaboloid steady = SteadyParaboloid::from_rig(omega_f, s.shape.reference_length(), s.spin_up.arm,
+                                                             std::max(s.spin_up.gravity, 1e-12), s.fill_fraction);
+
+  ctx.declare_channels(tank_channels(s));
 
   double max_volume_error = 0;
   std::vector<double> last_inside(s.sensors.size(), 0.0);
@@ -89,49 +100,43 @@ SolverOutcome run_tank(const TankRunSpec& s, SolverContext& ctx) {
     ctx.record(solver.time(), row);
   };
 
+  // The summary of every ending.
+  auto finish = [&](SolverOutcome outcome) {
+    ctx.set_summary({"steps", double(solver.steps()), "", "1"});
+    ctx.set_summary({"cells", double(params.box.cell_count()), "", "1"});
+    // Cells with open volume (the others lie outside the tank), the threads of the last step, and where the
+    // CPU time went, per stage of the step (stage_profile.h).
+    ctx.set_summary({"open_cells", double(std::count_if(geo.cell_open.begin(), geo.cell_open.end(),
+                                                        [](double o) { return o > 0; })), "", "1"});
+    ctx.set_summary({"threads", double(solver.threads_in_use()), "", "1"});
+    for (int i = 0; i < kStageCount; ++i)
+      ctx.set_summary({std::string("stage_cpu.") + stage_key(Stage(i)), solver.profile().cpu_seconds[i], "", "s"});
+    ctx.set_summary({"max_volume_error", max_volume_error, "", "1"});
+    for (std::size_t i = 0; i < s.sensors.size(); ++i) {
+      ctx.set_summary({"final_h_inside." + s.sensors[i].name, last_inside[i], "", "1"});
+      if (sphere)
+        ctx.set_summary({"steady_h_inside." + s.sensors[i].name,
+                         steady.wall_height(s.sensors[i].azimuth_rad, 1 - 2.0 / s.cells_per_radius), "", "1"});
+    }
+    return outcome;
+  };
   record();
-  const double end = s.end_time;
-  double next_sample = s.sample_interval;
-  SolverOutcome out = SolverOutcome::completed(0, 0);
-  while (true) {
-    if (solver.time() >= end * (1 - 1e-12)) { out = SolverOutcome::completed(solver.steps(), solver.time()); break; }
-    if (ctx.stop_requested()) { out = SolverOutcome::stopped(solver.steps(), solver.time()); break; }
-    const double limit = std::max(1e-14, std::min(end - solver.time(), next_sample - solver.time()));
-    if (!solver.step(limit)) {
+  while (const std::optional<double> next = driver.next_step(solver.time(), solver.steps())) {
+    if (!solver.step(*next)) {
       record();
+      SolverOutcome out;
       if (solver.failure_reason() == "SOLVER_DIVERGED")
         out = SolverOutcome::diverged(solver.failure_message() + " at step " + std::to_string(solver.steps()) +
                                           ", t = " + std::to_string(solver.time()) + " s",
                                       solver.steps(), solver.time());
       else
         out = SolverOutcome::failed(solver.failure_reason(), solver.failure_message(), solver.steps(), solver.time());
-      break;
+      return finish(driver.finish(out));
     }
-    if (solver.time() >= next_sample - 1e-12 * std::max(1.0, end) || solver.time() >= end * (1 - 1e-12)) {
-      record();
-      while (next_sample <= solver.time() + 1e-12 * std::max(1.0, end)) next_sample += s.sample_interval;
-    }
-    ctx.report_progress(solver.time(), std::min(1.0, solver.time() / end), solver.steps());
+    if (driver.sample_due(solver.time())) record();
+    driver.progress(solver.time(), solver.steps());
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  ctx.set_summary({"steps", double(solver.steps()), "", "1"});
-  ctx.set_summary({"cells", double(params.box.cell_count()), "", "1"});
-  // Cells with open volume (the others lie outside the tank), the threads of the last step, and where the
-  // CPU time went, per stage of the step (stage_profile.h).
-  ctx.set_summary({"open_cells", double(std::count_if(geo.cell_open.begin(), geo.cell_open.end(),
-                                                      [](double o) { return o > 0; })), "", "1"});
-  ctx.set_summary({"threads", double(solver.threads_in_use()), "", "1"});
-  for (int i = 0; i < kStageCount; ++i)
-    ctx.set_summary({std::string("stage_cpu.") + stage_key(Stage(i)), solver.profile().cpu_seconds[i], "", "s"});
-  ctx.set_summary({"wall_time", wall, "", "s"});
-  ctx.set_summary({"max_volume_error", max_volume_error, "", "1"});
-  for (std::size_t i = 0; i < s.sensors.size(); ++i) {
-    ctx.set_summary({"final_h_inside." + s.sensors[i].name, last_inside[i], "", "1"});
-    if (sphere)
-      ctx.set_summary({"steady_h_inside." + s.sensors[i].name,
-                       steady.wall_height(s.sensors[i].azimuth_rad, 1 - 2.0 / s.cells_per_radius), "", "1"});
-  }
-  return out;
+  return finish(driver.finish(driver.outcome()));
 }
 
 }  // namespace fsdyn::slosh
