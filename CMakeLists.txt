@@ -119,6 +119,7 @@ if(FSDYN_BUILD_SERVICE)
   endif()
   add_subdirectory(server)
   add_subdirectory(client)
+  add_subdirectory(deploy)  # make install / make package: unit, config, completions, Debian package
   foreach(area IN ITEMS storage server client integration results security)
     if(FSDYN_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${area}/CMakeLists.txt)
       add_subdirectory(tests/${area})

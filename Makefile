@@ -8,6 +8,8 @@
 #   make loadtest  50 clients for 60 s against a real fsdynd: p99 GetRun latency, resident memory, errors
 #   make fuzz      deps-fuzz + the libFuzzer targets (clang) for FUZZ_SECONDS each, in build/fuzz
 #   make test-sanitize  the unit, validation and integration tests under ASan + UBSan, in build/sanitize
+#   make install   fsdynd, fsdyn, the systemd unit, the config and the bash completion under PREFIX (DESTDIR too)
+#   make package   the Debian package of the same files (cpack -G DEB), in build/release
 
 BUILD_DIR ?= build/release
 JOBS ?= $(shell nproc)
@@ -31,7 +33,7 @@ SANITIZE_DIR ?= build/sanitize
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: deps deps-fuzz build test demo validate bench loadtest fuzz test-sanitize clean format
+.PHONY: deps deps-fuzz build test demo validate bench loadtest fuzz test-sanitize clean format install package
 
 deps:
 	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -55,6 +57,14 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 
 test: build
 	cd $(BUILD_DIR) && OMP_WAIT_POLICY=PASSIVE ctest -L 'unit|validation|integration' --output-on-failure -j 2 --timeout 600
+
+# `make install PREFIX=/usr DESTDIR=pkgroot` stages; PREFIX=/usr puts the config in /etc (deploy/CMakeLists.txt).
+PREFIX ?= /usr/local
+install: build
+	DESTDIR=$(DESTDIR) cmake --install $(BUILD_DIR) --prefix $(PREFIX)
+
+package: build
+	cd $(BUILD_DIR) && cpack -G DEB
 
 demo: build
 	@bash deploy/demo.sh $(BUILD_DIR)

@@ -16,3 +16,4 @@ add_executable(fsdyn main.cc common.cc cmd_submit.cc cmd_runs.cc cmd_watch.cc cm
 # fsdyn_results: plot, compare and export (issue 9, docs/results.md).
 target_link_libraries(fsdyn PRIVATE fsdyn_client fsdyn_results CLI11::CLI11)
 fsdyn_unity_build(fsdyn_client fsdyn)
+install(TARGETS fsdyn RUNTIME DESTINATION bin)

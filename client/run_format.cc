@@ -13,6 +13,9 @@ std::string to_json(const google::protobuf::Message& message) {
   std::string out;
   google::protobuf::util::JsonPrintOptions options;
   options.add_whitespace = true;
+  // Zeros too: proto3 JSON leaves out fields at their default, so a summary entry whose value is 0 would
+  // come out with neither a number nor a text (issue 14 part 5); the gateway prints them the same way.
+  options.always_print_primitive_fields = true;
   (void)google::protobuf::util::MessageToJsonString(message, &out, options);
   if (out.empty() || out.back() != '\n') out += '\n';
   return out;

@@ -1,5 +1,7 @@
 #include "server/grpc_service.h"
 
+#include <grpc/grpc_security_constants.h>
+
 namespace fsdyn::server {
 
 std::string peer_host(const std::string& peer) {
@@ -13,7 +15,14 @@ std::optional<Caller> authenticate_call(const grpc::ServerContext& context, cons
   if (tokens == nullptr || tokens->empty()) return Caller{kLocalUser, true, peer_host(context.peer())};
   const auto& md = context.client_metadata();
   auto it = md.find("authorization");
-  if (it == md.end()) return std::nullopt;
+  if (it == md.end()) {
+    // No token: a client certificate that TLS verified may name the user (server/cert_users.h). gRPC sets
+    // x509_common_name only for a verified peer certificate.
+    if (!tokens->has_cert_users() || !context.auth_context()) return std::nullopt;
+    const auto cn = context.auth_context()->FindPropertyValues(GRPC_X509_CN_PROPERTY_NAME);
+    if (cn.empty()) return std::nullopt;
+    return tokens->authenticate_certificate(std::string_view(cn.front().data(), cn.front().size()));
+  }
   return tokens->authenticate(std::string_view(it->second.data(), it->second.size()));
 }
 

@@ -6,8 +6,12 @@
 
 #include <google/protobuf/util/json_util.h>
 #include <httplib.h>
+#include <openssl/ssl.h>
+#include <openssl/x509.h>
+#include <sys/socket.h>
 
 #include "server/http_results_routes.h"
+#include "server/http_task_queue.h"
 #include "server/http_util.h"
 #include "server/openapi_document.h"
 #include "server/process_memory.h"
@@ -86,6 +90,28 @@ std::string history_csv(const fsdyn::v1::TimeHistory& h) {
   return out;
 }
 
+// The subject CN of the client certificate TLS verified on this connection, or "" (no TLS, no certificate).
+std::string verified_peer_common_name(const httplib::Request& req) {
+  if (req.ssl == nullptr) return {};
+  if (SSL_get_verify_result(req.ssl) != X509_V_OK) return {};
+  X509* cert = SSL_get1_peer_certificate(req.ssl);
+  if (cert == nullptr) return {};
+  char cn[256] = {};
+  const int n = X509_NAME_get_text_by_NID(X509_get_subject_name(cert), NID_commonName, cn, sizeof cn);
+  X509_free(cert);
+  return n > 0 ? std::string(cn, static_cast<size_t>(n)) : std::string();
+}
+
+// A body is JSON whatever its media type says only when it says JSON (or nothing): cpp-httplib parses an
+// application/x-www-form-urlencoded body itself and refuses one over 8 KiB before any route runs.
+bool json_content_type(const std::string& type) {
+  if (type.empty()) return true;
+  std::string media = type.substr(0, type.find(';'));
+  while (!media.empty() && media.back() == ' ') media.pop_back();
+  for (auto& c : media) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return media == "application/json" || (media.size() > 5 && media.compare(media.size() - 5, 5, "+json") == 0);
+}
+
 }  // namespace
 
 namespace {
@@ -133,10 +159,20 @@ void HttpGateway::stop() {
 
 void HttpGateway::install_routes() {
   auto& s = *server_;
-  const int threads = options_.threads;
-  s.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  // A thread per open connection, grown on demand up to max_connections (server/http_task_queue.h): idle or
+  // slow clients hold threads, never the ones /healthz and other callers need.
+  const size_t min_threads = static_cast<size_t>(options_.threads), max_threads = static_cast<size_t>(options_.max_connections);
+  s.new_task_queue = [min_threads, max_threads] { return new GrowingTaskQueue(min_threads, max_threads); };
   s.set_payload_max_length(options_.max_body_bytes);
   s.set_keep_alive_max_count(1000);
+  s.set_read_timeout(options_.read_timeout_seconds, 0);
+  s.set_keep_alive_timeout(options_.keep_alive_timeout_seconds);
+  // SO_REUSEADDR only (a restart may bind while old connections linger in TIME_WAIT); cpp-httplib's default
+  // adds SO_REUSEPORT, with which a second server on the same port would listen too and take half the calls.
+  s.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
 
   // Authentication: every request sets this thread's caller before any route runs (or clears it), so that
   // no caller of an earlier request on the same thread survives into this one.
@@ -145,11 +181,28 @@ void HttpGateway::install_routes() {
   s.set_pre_routing_handler([this, tokens](const httplib::Request& req, httplib::Response& res) {
     set_thread_caller(std::nullopt);
     if (req.path == "/healthz" || req.path == "/v1/openapi.json") return httplib::Server::HandlerResponse::Unhandled;
+    // Before the body is read: a form-encoded body would be parsed (and refused over 8 KiB) as a form.
+    if ((req.method == "POST" || req.method == "PUT" || req.method == "PATCH") && !json_content_type(req.get_header_value("Content-Type"))) {
+      ApiError e = ApiError::invalid_argument("the request body must be JSON: send it with Content-Type: application/json (curl: -H 'Content-Type: application/json'), not " + req.get_header_value("Content-Type"),
+                                              {{"Content-Type", "must be application/json"}});
+      e.reason = "UNSUPPORTED_MEDIA_TYPE";
+      e.http_status_override = 415;
+      res.set_header("Accept", "application/json");
+      send_error(res, e);
+      return httplib::Server::HandlerResponse::Handled;
+    }
     if (!tokens || tokens->empty()) {
       set_thread_caller(Caller{kLocalUser, true, req.remote_addr});
       return httplib::Server::HandlerResponse::Unhandled;
     }
-    auto caller = tokens->authenticate(req.get_header_value("Authorization"));
+    const std::string authorization = req.get_header_value("Authorization");
+    std::optional<Caller> caller;
+    if (authorization.empty() && tokens->has_cert_users()) {
+      // No token: a verified client certificate may name the user (server/cert_users.h).
+      if (const std::string cn = verified_peer_common_name(req); !cn.empty()) caller = tokens->authenticate_certificate(cn);
+    } else {
+      caller = tokens->authenticate(authorization);
+    }
     if (!caller) {
       ++service_.mutable_counters().calls_unauthenticated;
       res.set_header("WWW-Authenticate", "Bearer");

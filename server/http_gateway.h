@@ -30,7 +30,10 @@ struct HttpOptions {
   size_t max_body_bytes = 8 << 20;      // larger request bodies get 413
   std::string tls_cert, tls_key;        // PEM files; both set = HTTPS
   std::string tls_client_ca;            // PEM file; set = client certificates required (mTLS)
-  int threads = 64;                     // concurrent requests (long-lived streams hold one each)
+  int threads = 16;                     // threads kept for connections (each open connection holds one)
+  int max_connections = 1024;           // threads at most; connections beyond wait for one (http_task_queue.h)
+  int read_timeout_seconds = 5;         // a client silent this long mid-request is dropped
+  int keep_alive_timeout_seconds = 5;   // an idle keep-alive connection is closed after this long
 };
 
 class HttpGateway {

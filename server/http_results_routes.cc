@@ -132,8 +132,10 @@ void install_results_routes(httplib::Server& s, RunService& service) {
     if (!list.ok()) return send_error(res, list.error());
     res.set_content(to_json(list.value()), "application/json");
   });
-  // Raw bytes (not the base64 of the JSON mapping): a .vti or .pvd that ParaView opens as downloaded.
-  s.Get(R"(/v1/runs/([^/:]+)/artifacts/([^/]+))", [&service](const httplib::Request& req, httplib::Response& res) {
+  // Raw bytes (not the base64 of the JSON mapping): a .vti or .pvd that ParaView opens as downloaded. The
+  // name matches anything, '/' and newlines included (the path arrives percent-decoded, "..%2F.." as "../.."), so that
+  // ReadRunArtifact refuses a bad name with 400 naming the field instead of a 404 "no route".
+  s.Get(R"(/v1/runs/([^/:]+)/artifacts/([\s\S]+))", [&service](const httplib::Request& req, httplib::Response& res) {
     fsdyn::v1::ReadRunArtifactRequest r;
     r.set_id(req.matches[1]);
     r.set_name(req.matches[2]);

@@ -30,10 +30,12 @@ int main(int argc, char** argv) {
   app.add_option("--tls-cert", cfg.tls_cert, "PEM certificate chain: serve gRPC and HTTP over TLS");
   app.add_option("--tls-key", cfg.tls_key, "PEM private key of --tls-cert");
   app.add_option("--tls-client-ca", cfg.tls_client_ca, "PEM CA certificates: require client certificates signed by them (mTLS)");
+  app.add_option("--cert-users", cfg.cert_users, "Client certificates as users, one 'common-name user role' line each (needs --tls-client-ca); docs/operations.md");
   app.add_option("--db-max-bytes", cfg.db_max_bytes, "Size cap of the database file, bytes (0 = none; past it runs fail DISK_FULL)")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--max-request-bytes", cfg.max_message_bytes, "Largest gRPC request message or HTTP body, bytes")->capture_default_str()->check(CLI::Range(size_t{1024}, size_t{1} << 30));
   app.add_option("--artifact-dir", cfg.artifact_dir, "Folder for field output of runs (default: next to the database)");
-  double default_wall = 3600, max_wall = 86400;
+  double default_wall = 3600, max_wall = 86400, request_id_retention = 86400;
+  app.add_option("--request-id-retention", request_id_retention, "How long a CreateRun request_id answers with its run, s (0 = forever)")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--default-wall-time", default_wall, "Wall-time limit of a run that sets none, s")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--max-wall-time", max_wall, "Largest wall-time limit a run may ask for, s")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--max-queued", cfg.limits.max_queued, "Queued runs before CreateRun answers RESOURCE_EXHAUSTED")->capture_default_str();
@@ -56,6 +58,7 @@ int main(int argc, char** argv) {
   set_log_level(level);
   cfg.default_wall_time = std::chrono::milliseconds(static_cast<int64_t>(default_wall * 1000));
   cfg.limits.max_wall_time = std::chrono::milliseconds(static_cast<int64_t>(max_wall * 1000));
+  cfg.limits.request_id_retention = std::chrono::milliseconds(static_cast<int64_t>(request_id_retention * 1000));
 
   // Result streams and history reads allocate large sample buffers batch after batch; keep freed memory in
   // the process instead of trimming it back to the kernel each time (docs/storage.md, read figures).

@@ -70,7 +70,11 @@ storage::RunPage OwnerScopedStore::list_runs(const storage::RunQuery& query) {
     case Scope::kOwner: {
       storage::RunQuery q = query;
       q.owner = user;
-      return base_.list_runs(q);
+      storage::RunPage page = base_.list_runs(q);
+      std::lock_guard lock(mu_);
+      if (owners_.size() + page.runs.size() >= kMaxCachedOwners) owners_.clear();
+      for (const auto& r : page.runs) owners_.emplace(r.id, r.owner);
+      return page;
     }
   }
   return {};
@@ -122,6 +126,19 @@ storage::Status OwnerScopedStore::finish_run(const std::string& id, storage::Run
 std::vector<storage::ChannelRecord> OwnerScopedStore::channels(const std::string& id) {
   if (!visible(id)) return {};
   return base_.channels(id);
+}
+
+std::map<std::string, std::vector<storage::ChannelRecord>> OwnerScopedStore::channels_of(const std::vector<std::string>& ids) {
+  std::string user;
+  switch (scope(&user)) {
+    case Scope::kAll: return base_.channels_of(ids);
+    case Scope::kNone: return {};
+    case Scope::kOwner: break;
+  }
+  std::vector<std::string> mine;
+  for (const auto& id : ids)
+    if (visible(id)) mine.push_back(id);  // the owners of a listed page are cached by list_runs
+  return base_.channels_of(mine);
 }
 
 std::vector<storage::Chunk> OwnerScopedStore::read_chunks(const std::string& id, int64_t after_seq,

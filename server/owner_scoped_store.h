@@ -43,6 +43,10 @@ class OwnerScopedStore final : public storage::Store {
   storage::Status finish_run(const std::string& id, storage::RunState state, const storage::RunError& error,
                              const std::string& summary) override;
   std::vector<storage::ChannelRecord> channels(const std::string& id) override;
+  std::map<std::string, std::vector<storage::ChannelRecord>> channels_of(const std::vector<std::string>& ids) override;
+  storage::StatusOr<int64_t> prune_request_ids(storage::Micros created_before) override {
+    return base_.prune_request_ids(created_before);
+  }
   std::vector<storage::Chunk> read_chunks(const std::string& id, int64_t after_seq, const std::vector<int>& channel_filter,
                                           int64_t max_samples) override;
   storage::Status read_series(const std::string& id, int channel_index, double t0, double t1, std::vector<double>* t,

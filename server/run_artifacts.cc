@@ -5,6 +5,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "server/request_limits.h"
+
 namespace fsdyn::server {
 namespace fs = std::filesystem;
 
@@ -30,10 +32,12 @@ fsdyn::v1::ListRunArtifactsResponse list_artifact_files(const std::string& dir) 
 
 ApiResult<fsdyn::v1::RunArtifact> read_artifact_file(const std::string& dir, const std::string& name,
                                                      int64_t max_bytes) {
-  // A name is one path component of the run's own folder: no way out of it.
-  if (name.empty() || name.find('/') != std::string::npos || name.find('\\') != std::string::npos ||
-      name.find("..") != std::string::npos)
-    return ApiError::invalid_argument("bad artifact name", {{"name", "must be a file name from ListRunArtifacts (no '/' or '..')"}});
+  // A name is one path component of the run's own folder: no way out of it. Control characters are refused:
+  // the operating system reads a name up to its first NUL ("a.pvd\0.txt" would open "a.pvd").
+  if (name.empty() || name.size() > kMaxArtifactNameBytes || name.find('/') != std::string::npos ||
+      name.find('\\') != std::string::npos || name.find("..") != std::string::npos || has_control_characters(name))
+    return ApiError::invalid_argument("bad artifact name",
+                                      {{"name", "must be a file name from ListRunArtifacts (at most 255 bytes; no '/', '..' or control characters)"}});
   if (dir.empty()) return ApiError::not_found("artifact " + name);
   const fs::path path = fs::path(dir) / name;
   std::error_code ec;

@@ -4,6 +4,8 @@
 #include <random>
 #include <thread>
 
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <google/protobuf/util/json_util.h>
 
 #include "examples/embedded_examples.h"
@@ -11,6 +13,7 @@
 #include "server/caller.h"
 #include "server/decimate.h"
 #include "server/page_token.h"
+#include "server/request_limits.h"
 #include "server/run_artifacts.h"
 #include "server/run_convert.h"
 #include "server/run_filter.h"
@@ -68,12 +71,68 @@ std::vector<FieldViolation> channel_indexes(const std::vector<storage::ChannelRe
   return bad;
 }
 
+// The API error of a failed Store::get_run: NOT_FOUND only when the run is absent; a storage fault stays a
+// fault (INTERNAL, UNAVAILABLE, DATA_LOSS), never "not found" (issue 14 part 4).
+ApiError run_lookup_error(const storage::Status& st, const std::string& id) {
+  switch (st.code) {
+    case storage::Status::Code::kNotFound: return ApiError::not_found(id);
+    case storage::Status::Code::kUnavailable: {
+      ApiError e = ApiError::internal("the run store is unavailable reading run " + id + ": " + st.message);
+      e.code = grpc::StatusCode::UNAVAILABLE;
+      return e;
+    }
+    case storage::Status::Code::kDataLoss: return ApiError::data_loss("run " + id + ": " + st.message);
+    default: return ApiError::internal("could not read run " + id + ": " + st.message);
+  }
+}
+
+// An id is a run id or "runs/ID", bounded, without control characters.
+std::optional<ApiError> check_id(const std::string& id) {
+  if (id.empty()) return ApiError::invalid_argument("id: must be set", {{"id", "must be set"}});
+  if (id.size() > kMaxIdBytes || has_control_characters(id))
+    return ApiError::invalid_argument("id: not a run id", {{"id", "must be at most " + std::to_string(kMaxIdBytes) +
+                                                                      " printable characters"}});
+  return std::nullopt;
+}
+
 ApiResult<fsdyn::v1::Run> load_run(storage::Store& store, const std::string& name) {
   const std::string id = run_id_of(name);
-  if (id.empty()) return ApiError::invalid_argument("id: must be set", {{"id", "must be set"}});
+  if (auto bad = check_id(id)) return *bad;
   auto rec = store.get_run(id);
-  if (!rec) return ApiError::not_found(id);
+  if (!rec) return run_lookup_error(rec.status(), id);
   return to_api_run(*rec, store.channels(id));
+}
+
+// Bounds of the channel names a read asks for (request_limits.h).
+std::vector<FieldViolation> check_channel_names(const google::protobuf::RepeatedPtrField<std::string>& names) {
+  FieldViolations out;
+  if (static_cast<size_t>(names.size()) > kMaxChannelsRequested)
+    out.add("channels", "at most " + std::to_string(kMaxChannelsRequested) + " channels, got " + std::to_string(names.size()));
+  for (int i = 0; i < names.size(); ++i)
+    check_length("channels[" + std::to_string(i) + "]", names.Get(i), kMaxChannelNameBytes, out);
+  return out.list();
+}
+
+// Hash of the canonical request a request_id stands for (spec, labels, priority, wall time; the title is in
+// the spec): a retry must send the same, docs/api.md "Retries". FNV-1a over the deterministic serialization,
+// stable across processes and builds of the same proto.
+std::string request_hash(const fsdyn::v1::RunSpec& spec, const fsdyn::v1::CreateRunRequest& request) {
+  std::string bytes;
+  {
+    google::protobuf::io::StringOutputStream raw(&bytes);
+    google::protobuf::io::CodedOutputStream out(&raw);
+    out.SetSerializationDeterministic(true);
+    spec.SerializeToCodedStream(&out);
+  }
+  const std::map<std::string, std::string> labels(request.labels().begin(), request.labels().end());
+  for (const auto& [k, v] : labels) bytes.append("\x1fL").append(k).append("=").append(v);
+  bytes.append("\x1fP").append(std::to_string(request.priority()));
+  bytes.append("\x1fW").append(std::to_string(request.max_wall_time().seconds())).append(".").append(std::to_string(request.max_wall_time().nanos()));
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  char hex[24];
+  std::snprintf(hex, sizeof hex, "f1.%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 }  // namespace
@@ -128,28 +187,42 @@ std::optional<ApiError> RunService::validate_spec(const fsdyn::v1::RunSpec& spec
   if (spec.kind_case() == fsdyn::v1::RunSpec::KIND_NOT_SET) {
     out.add("spec", "must set exactly one job kind: rig, sweep, flex, slosh or swim");
   }
+  if (static_cast<size_t>(request.labels().size()) > kMaxLabels)
+    out.add("labels", "at most " + std::to_string(kMaxLabels) + " labels, got " + std::to_string(request.labels().size()));
   for (const auto& [k, v] : request.labels()) {
-    if (!valid_label_key(k)) out.add("labels[" + k + "]", "label keys are 1-63 characters of [a-z0-9_.-]");
-    if (v.size() > 255) out.add("labels[" + k + "]", "label values are at most 255 characters");
+    // A bad key is named by its first characters only: the key itself may be the oversized text.
+    const std::string name = "labels[" + (k.size() > kMaxLabelKeyBytes ? k.substr(0, kMaxLabelKeyBytes) + "..." : k) + "]";
+    if (!valid_label_key(k)) out.add(name, "label keys are 1-63 characters of [a-z0-9_.-]");
+    if (v.size() > kMaxLabelValueBytes) out.add(name, "label values are at most 255 characters");
+    else if (has_control_characters(v)) out.add(name, "label values must not hold control characters");
   }
+  if (check_length("request_id", request.request_id(), kMaxRequestIdBytes, out) && has_control_characters(request.request_id()))
+    out.add("request_id", "must not hold control characters");
   if (request.priority() < -1000 || request.priority() > 1000) out.add("priority", "must be in [-1000, 1000]");
   if (request.max_wall_time().seconds() < 0 || request.max_wall_time().nanos() < 0)
     out.add("max_wall_time", "must be >= 0");
-  check_all_numbers_finite(spec, out);
+  check_spec_fields(spec, kMaxSpecStringBytes, out);
   const jobs::JobKind* kind = nullptr;
   if (spec.kind_case() != fsdyn::v1::RunSpec::KIND_NOT_SET) {
     kind = jobs::find_job_kind(spec.kind_case());
     if (!kind) out.add(kind_name(spec), "job kind '" + std::string(kind_name(spec)) + "' is not available in this server build");
   }
-  if (kind && out.empty()) {
+  // The kind's own rules run whatever was found above, so that one answer names every problem (a NaN and a
+  // range error both); a field already reported is not reported twice (a NaN also fails "must be > 0").
+  FieldViolations by_kind;
+  if (kind) {
     try {
-      kind->validate(spec, out);
+      kind->validate(spec, by_kind);
     } catch (const std::exception& ex) {
-      out.add(kind_name(spec), std::string("validation failed: ") + ex.what());
+      by_kind.add(kind_name(spec), std::string("validation failed: ") + ex.what());
     }
   }
-  if (!out.empty()) {
+  if (!out.empty() || !by_kind.empty()) {
     *violations = out.list();
+    for (const auto& v : by_kind.list()) {
+      const bool seen = std::any_of(violations->begin(), violations->end(), [&](const FieldViolation& o) { return o.field == v.field; });
+      if (!seen) violations->push_back(v);
+    }
     return std::nullopt;
   }
   const jobs::ResourceEstimate est = kind->estimate(spec);
@@ -169,12 +242,27 @@ std::optional<ApiError> RunService::validate_spec(const fsdyn::v1::RunSpec& spec
   return std::nullopt;
 }
 
+void RunService::prune_request_ids_if_due() {
+  const int64_t retention_us = limits_.request_id_retention.count() * 1000;
+  if (retention_us <= 0) return;
+  const int64_t now = now_micros();
+  int64_t due = next_prune_us_.load();
+  if (now < due) return;
+  const int64_t interval = std::min<int64_t>(60'000'000, std::max<int64_t>(retention_us / 2, 100'000));
+  if (!next_prune_us_.compare_exchange_strong(due, now + interval)) return;  // another call prunes
+  // A failure leaves the ids a while longer: retention is housekeeping, not worth failing a CreateRun over.
+  (void)scoped_.base().prune_request_ids(now - retention_us);
+}
+
 ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunRequest& request) {
+  prune_request_ids_if_due();
   if (draining_) return ApiError::unavailable("server is shutting down; retry on another instance or later");
   const Caller* caller = current_caller();
   if (caller == nullptr && require_caller_) return ApiError::unauthenticated();
   const std::string owner = caller ? caller->user : std::string(kLocalUser);
   fsdyn::v1::RunSpec spec = request.spec();
+  if (request.example().size() > kMaxExampleNameBytes)
+    return ApiError::invalid_argument("example: name too long", {{"example", "must be at most " + std::to_string(kMaxExampleNameBytes) + " bytes"}});
   if (!request.example().empty()) {
     if (request.has_spec()) return ApiError::invalid_argument("set spec or example, not both", {{"example", "must be empty when spec is set"}});
     const auto& all = examples::embedded_examples();
@@ -204,6 +292,7 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
   rec.title = spec.title();
   rec.spec = spec.SerializeAsString();
   rec.request_id = request.request_id();
+  if (!rec.request_id.empty()) rec.request_hash = request_hash(spec, request);
   rec.owner = owner;
   rec.labels = {request.labels().begin(), request.labels().end()};
   rec.priority = request.priority();
@@ -251,7 +340,21 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
     return e;
   }
   if (!st.ok()) return ApiError::internal("could not store the run: " + st.message);
-  if (existing) return to_api_run(*existing, store_.channels(existing->id));
+  if (existing) {
+    // A retry is the same request again; the same request_id with another payload is a client bug that
+    // would otherwise silently get the old run (runs stored before hashes were kept have none: taken as same).
+    if (!existing->request_hash.empty() && existing->request_hash != rec.request_hash) {
+      ++counters_.runs_rejected;
+      ApiError e = ApiError::invalid_argument(
+          "request_id '" + rec.request_id + "' was used for another request (run " + existing->id +
+              "); a retry must send the same spec, title, labels, priority and max_wall_time, a new request a new request_id",
+          {{"request_id", "already used by run " + existing->id + " with a different request"}});
+      e.reason = "REQUEST_ID_REUSED";
+      e.metadata["run"] = existing->id;
+      return e;
+    }
+    return to_api_run(*existing, store_.channels(existing->id));
+  }
   ++counters_.runs_created;
   executor_.wake();
   return to_api_run(rec, {});
@@ -261,24 +364,44 @@ ApiResult<fsdyn::v1::Run> RunService::get_run(const fsdyn::v1::GetRunRequest& re
 
 ApiResult<fsdyn::v1::ListRunsResponse> RunService::list_runs(const fsdyn::v1::ListRunsRequest& request) {
   if (request.page_size() < 0) return ApiError::invalid_argument("page_size must be >= 0", {{"page_size", "must be >= 0"}});
+  FieldViolations too_long;
+  check_length("filter", request.filter(), kMaxFilterBytes, too_long);
+  check_length("order_by", request.order_by(), kMaxOrderByBytes, too_long);
+  check_length("page_token", request.page_token(), kMaxPageTokenBytes, too_long);
+  if (!too_long.empty()) return ApiError::invalid_argument("ListRuns parameters too long", too_long.list());
   storage::RunQuery q;
   q.limit = request.page_size() == 0 ? kDefaultPageSize : std::min(request.page_size(), kMaxPageSize);
   if (auto e = parse_run_filter(request.filter(), &q); !e.empty()) return ApiError::invalid_argument("filter: " + e, {{"filter", e}});
   if (auto e = parse_run_order(request.order_by(), &q); !e.empty()) return ApiError::invalid_argument("order_by: " + e, {{"order_by", e}});
   const std::string query_key = request.filter() + "|" + request.order_by();
   if (!request.page_token().empty()) {
-    int64_t offset = 0;
-    if (!decode_page_token(request.page_token(), query_key, &offset))
+    storage::RunCursor after;
+    if (!decode_page_token(request.page_token(), query_key, &after))
       return ApiError::invalid_argument("page_token is invalid or was made for another filter/order_by",
                                         {{"page_token", "invalid, or the filter or order_by changed"}});
-    q.offset = offset;
+    q.after = std::move(after);
   }
+  // One row more than the page tells whether a next page exists (keyset paging cannot compare an offset
+  // with the total, which counts the rows before the cursor too).
+  const int page_size = q.limit;
+  q.limit = page_size + 1;
   storage::RunPage page = store_.list_runs(q);
+  const bool more = static_cast<int>(page.runs.size()) > page_size;
+  if (more) page.runs.resize(static_cast<size_t>(page_size));
+  std::vector<std::string> ids;
+  for (const auto& r : page.runs) ids.push_back(r.id);
+  const auto channels = store_.channels_of(ids);  // one query for the page
+  static const std::vector<storage::ChannelRecord> kNone;
   fsdyn::v1::ListRunsResponse resp;
-  for (const auto& r : page.runs) *resp.add_runs() = to_api_run(r, store_.channels(r.id));
+  for (const auto& r : page.runs) {
+    auto it = channels.find(r.id);
+    *resp.add_runs() = to_api_run(r, it == channels.end() ? kNone : it->second);
+  }
   resp.set_total_size(static_cast<int32_t>(page.total));
-  const int64_t next = q.offset + static_cast<int64_t>(page.runs.size());
-  if (next < page.total && !page.runs.empty()) resp.set_next_page_token(encode_page_token(query_key, next));
+  if (more && !page.runs.empty()) {
+    const auto& last = page.runs.back();
+    resp.set_next_page_token(encode_page_token(query_key, storage::RunCursor{last.priority, last.create_time, last.id}));
+  }
   return resp;
 }
 
@@ -308,13 +431,15 @@ ApiResult<fsdyn::v1::DeleteRunResponse> RunService::delete_run(const fsdyn::v1::
 ApiResult<fsdyn::v1::ListRunArtifactsResponse> RunService::list_run_artifacts(
     const fsdyn::v1::ListRunArtifactsRequest& request) {
   const std::string id = run_id_of(request.id());
-  if (!store_.get_run(id)) return ApiError::not_found(id);
+  if (auto bad = check_id(id)) return *bad;
+  if (auto rec = store_.get_run(id); !rec) return run_lookup_error(rec.status(), id);
   return list_artifact_files(executor_.artifact_dir(id));
 }
 
 ApiResult<fsdyn::v1::RunArtifact> RunService::read_run_artifact(const fsdyn::v1::ReadRunArtifactRequest& request) {
   const std::string id = run_id_of(request.id());
-  if (!store_.get_run(id)) return ApiError::not_found(id);
+  if (auto bad = check_id(id)) return *bad;
+  if (auto rec = store_.get_run(id); !rec) return run_lookup_error(rec.status(), id);
   return read_artifact_file(executor_.artifact_dir(id), request.name(), limits_.max_artifact_bytes);
 }
 
@@ -326,7 +451,7 @@ ApiResult<fsdyn::v1::Run> RunService::wait_run(const fsdyn::v1::WaitRunRequest& 
   const auto until = std::min(deadline, std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(timeout));
   while (true) {
     auto rec = store_.get_run(id);
-    if (!rec) return ApiError::not_found(id);
+    if (!rec) return run_lookup_error(rec.status(), id);
     if (storage::is_terminal(rec->state) || std::chrono::steady_clock::now() >= until || draining_)
       return to_api_run(*rec, store_.channels(id));
     store_.wait_for_change(id, INT64_MAX, std::min(until, std::chrono::steady_clock::now() + std::chrono::milliseconds(500)));
@@ -338,8 +463,10 @@ std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunRes
                                                    const std::function<bool()>& cancelled,
                                                    std::shared_ptr<StreamLease> lease) {
   const std::string id = run_id_of(request.id());
+  if (auto bad = check_id(id)) return *bad;
+  if (auto bad = check_channel_names(request.channels()); !bad.empty()) return ApiError::invalid_argument("bad channel names", bad);
   auto rec = store_.get_run(id);
-  if (!rec) return ApiError::not_found(id);
+  if (!rec) return run_lookup_error(rec.status(), id);
   if (!lease) {
     auto taken = acquire_stream_lease();
     if (!taken.ok()) return taken.error();
@@ -360,11 +487,28 @@ std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunRes
   };
   if (auto e = resolve()) return e;
   auto last_sent = std::chrono::steady_clock::now();
+  // Progress goes out at least every kProgressInterval while the run is live, whether or not chunks flow:
+  // a run that records steadily never leaves the stream idle long enough for a heartbeat, and a watcher's
+  // bar would never move (issue 14 part 5).
+  constexpr auto kProgressInterval = std::chrono::milliseconds(500);
+  auto last_progress = std::chrono::steady_clock::time_point{};
+  int64_t last_progress_update = -1;
+  auto progress_message = [&](const storage::RunRecord& run) {
+    fsdyn::v1::ResultChunk beat;
+    beat.set_seq(seq);
+    auto* p = beat.mutable_progress();
+    p->set_sim_time(run.progress.sim_time);
+    p->set_fraction(run.progress.fraction);
+    p->set_step(run.progress.step);
+    if (run.progress.eta_seconds >= 0) p->mutable_eta()->set_seconds(static_cast<int64_t>(run.progress.eta_seconds));
+    return beat;
+  };
   while (!cancelled()) {
     // Read the run before its chunks: if it was terminal then, every chunk was already committed, and an
     // empty read means there is nothing more to send up to pre->last_seq.
     auto pre = store_.get_run(id);
-    if (!pre) return std::nullopt;  // deleted while streaming
+    if (!pre && pre.status().code == storage::Status::Code::kNotFound) return std::nullopt;  // deleted while streaming
+    if (!pre) return run_lookup_error(pre.status(), id);
     if (channels.empty() || !filter_resolved) {
       if (auto e = resolve()) return e;
     }
@@ -384,7 +528,16 @@ std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunRes
         seq = c.seq;
         last_sent = std::chrono::steady_clock::now();
       }
-      if (!chunks.empty()) continue;
+      if (!chunks.empty()) {
+        const auto now = std::chrono::steady_clock::now();
+        if (!storage::is_terminal(pre->state) && pre->progress.update_time != last_progress_update &&
+            now - last_progress >= kProgressInterval) {
+          if (!emit(progress_message(*pre))) return std::nullopt;
+          last_progress = last_sent = now;
+          last_progress_update = pre->progress.update_time;
+        }
+        continue;
+      }
       seq = std::max(seq, pre->last_seq);  // chunks up to there exist but are filtered out
     }
     if (storage::is_terminal(pre->state) && pre->last_seq <= seq) {
@@ -395,16 +548,12 @@ std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunRes
       return std::nullopt;
     }
     if (draining_) return std::nullopt;
-    if (std::chrono::steady_clock::now() - last_sent >= std::chrono::milliseconds(900)) {
-      fsdyn::v1::ResultChunk beat;
-      beat.set_seq(seq);
-      auto* p = beat.mutable_progress();
-      p->set_sim_time(pre->progress.sim_time);
-      p->set_fraction(pre->progress.fraction);
-      p->set_step(pre->progress.step);
-      if (pre->progress.eta_seconds >= 0) p->mutable_eta()->set_seconds(static_cast<int64_t>(pre->progress.eta_seconds));
-      if (!emit(beat)) return std::nullopt;
-      last_sent = std::chrono::steady_clock::now();
+    const auto now = std::chrono::steady_clock::now();
+    const bool progress_due = pre->progress.update_time != last_progress_update && now - last_progress >= kProgressInterval;
+    if (progress_due || now - last_sent >= std::chrono::milliseconds(900)) {
+      if (!emit(progress_message(*pre))) return std::nullopt;
+      last_progress = last_sent = now;
+      last_progress_update = pre->progress.update_time;
     }
     store_.wait_for_change(id, seq, std::chrono::steady_clock::now() + std::chrono::milliseconds(250));
   }
@@ -413,8 +562,10 @@ std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunRes
 
 ApiResult<fsdyn::v1::TimeHistory> RunService::read_time_history(const fsdyn::v1::ReadTimeHistoryRequest& request) {
   const std::string id = run_id_of(request.id());
+  if (auto bad = check_id(id)) return *bad;
+  if (auto bad = check_channel_names(request.channels()); !bad.empty()) return ApiError::invalid_argument("bad channel names", bad);
   auto rec = store_.get_run(id);
-  if (!rec) return ApiError::not_found(id);
+  if (!rec) return run_lookup_error(rec.status(), id);
   if (request.max_points() < 0) return ApiError::invalid_argument("max_points must be >= 0", {{"max_points", "must be >= 0"}});
   const double t0 = request.has_t0() ? request.t0() : -std::numeric_limits<double>::infinity();
   const double t1 = request.has_t1() ? request.t1() : std::numeric_limits<double>::infinity();

@@ -35,6 +35,9 @@ struct ServerLimits {
   int64_t max_queued_per_user = 0;       // a user's QUEUED runs; over it CreateRun gets 429
   int64_t max_running_per_user = 0;      // a user's RUNNING runs (the worker pool leaves the rest queued)
   int64_t max_streams_per_client = 0;    // concurrent StreamRunResults of one client; over it 429
+  // How long a request_id keeps answering with its run (docs/api.md "Retries"); older ones are forgotten,
+  // so the id table does not grow forever. 0 = forever.
+  std::chrono::milliseconds request_id_retention{std::chrono::hours(24)};
 };
 
 // A slot of one client's concurrent result streams (ServerLimits::max_streams_per_client), released when the
@@ -99,6 +102,10 @@ class RunService {
   std::optional<ApiError> validate_spec(const fsdyn::v1::RunSpec& spec, std::vector<FieldViolation>* violations,
                                         const fsdyn::v1::CreateRunRequest& request);
 
+  // Forgets request ids older than limits_.request_id_retention, at most about once a minute (sooner for a
+  // short retention); called by create_run.
+  void prune_request_ids_if_due();
+
   class ClientStreamLease;
   // Every read and write of runs goes through scoped_ (store_ refers to it): another user's run is absent.
   OwnerScopedStore scoped_;
@@ -108,6 +115,7 @@ class RunService {
   std::atomic<bool> draining_{false};
   Counters counters_;
   const bool require_caller_;
+  std::atomic<int64_t> next_prune_us_{0};           // when prune_request_ids_if_due next prunes
   mutable std::mutex streams_mu_;                   // guards streams_
   std::map<std::string, int64_t> streams_;          // client -> open streams
 };

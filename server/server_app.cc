@@ -9,6 +9,7 @@
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
 
+#include "server/database_lock.h"
 #include "server/grpc_service.h"
 #include "server/log.h"
 #include "server/token_file.h"
@@ -42,6 +43,20 @@ bool ServerApp::start(std::string* error) {
       for (const auto& e : errors) *error += (error->empty() ? "" : "\n") + e;
       return false;
     }
+  }
+  if (!config_.cert_users.empty()) {
+    if (config_.tls_client_ca.empty()) {
+      *error = "--cert-users needs --tls-client-ca (only a certificate that TLS verified may name a user)";
+      return false;
+    }
+    CertUserTable users;
+    std::vector<std::string> errors;
+    if (!users.load_file(config_.cert_users, &errors)) {
+      *error = "";
+      for (const auto& e : errors) *error += (error->empty() ? "" : "\n") + e;
+      return false;
+    }
+    tokens->set_cert_users(std::move(users));
   }
   if (!config_.token.empty() && config_.token.size() < 16)
     log_event(LogLevel::kWarn, "weak_token", {{"warning", "--token is shorter than 16 characters: easy to guess"}});
@@ -83,6 +98,14 @@ bool ServerApp::start(std::string* error) {
       return false;
     }
   }
+  // One server per database (server/database_lock.h): taken before the store is opened, since opening it
+  // requeues the runs it finds RUNNING, and those would be a live server's.
+  auto lock = DatabaseLock::acquire(config_.db_path);
+  if (!lock) {
+    *error = lock.status().message;
+    return false;
+  }
+  db_lock_ = std::move(*lock);
   storage::StoreOptions so;
   so.max_bytes = config_.db_max_bytes;
   store_ = storage::Store::open(config_.db_path, so, &st);
@@ -115,12 +138,16 @@ bool ServerApp::start(std::string* error) {
   builder.SetMaxSendMessageSize(-1);  // ReadTimeHistory answers may exceed 4 MiB; bounded by max_history_points
   builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
   builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
+  // gRPC sets SO_REUSEPORT by default: a second server on a taken port would then listen too and take half
+  // the calls. Without it, binding a taken port fails and start() says so.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   grpc_services_.push_back(std::make_unique<GrpcRunsService>(*service_, tokens));
   grpc_services_.push_back(std::make_unique<GrpcAnalysisService>(*service_, tokens));
   for (auto& s : grpc_services_) builder.RegisterService(s.get());
   grpc_server_ = builder.BuildAndStart();
   if (!grpc_server_ || grpc_port_ <= 0) {
-    *error = "cannot listen for gRPC on " + config_.host + ":" + std::to_string(config_.grpc_port);
+    *error = "cannot listen for gRPC on " + config_.host + ":" + std::to_string(config_.grpc_port) +
+             " (--grpc-port " + std::to_string(config_.grpc_port) + " is in use by another process, or the address is not this machine's)";
     return false;
   }
   // Health by service name as well as for the whole server ("") (grpc doc/health-checking.md).
@@ -138,7 +165,8 @@ bool ServerApp::start(std::string* error) {
     if (!http_->valid(error)) return false;
     http_port_ = http_->bind();
     if (http_port_ <= 0) {
-      *error = "cannot listen for HTTP on " + config_.host + ":" + std::to_string(config_.http_port);
+      *error = "cannot listen for HTTP on " + config_.host + ":" + std::to_string(config_.http_port) +
+               " (--http-port " + std::to_string(config_.http_port) + " is in use by another process, or the address is not this machine's)";
       return false;
     }
     http_->start();
@@ -162,6 +190,7 @@ void ServerApp::shutdown() {
   if (grpc_server_) grpc_server_->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
   if (http_) http_->stop();
   if (store_) store_->close();
+  db_lock_.reset();  // after the store is closed: the next owner finds every write committed
   log_event(LogLevel::kInfo, "server_stopped");
 }
 

@@ -18,6 +18,8 @@ class Service;
 
 namespace fsdyn::server {
 
+class DatabaseLock;
+
 struct ServerConfig {
   std::string db_path;          // empty = storage::default_database_path()
   std::string host = "127.0.0.1";
@@ -28,6 +30,7 @@ struct ServerConfig {
   std::string token_file;       // "token user role" lines (server/token_file.h); empty = none
   std::string tls_cert, tls_key;  // PEM files: TLS on both ports when set
   std::string tls_client_ca;    // PEM file: client certificates signed by it are required (mTLS)
+  std::string cert_users;       // "common-name user role" lines (server/cert_users.h): mTLS certificates as users
   int64_t db_max_bytes = 0;     // size cap of the database file (0 = the disk's size)
   std::string artifact_dir;     // field files of runs; empty = next to the database
   ServerLimits limits;
@@ -53,6 +56,7 @@ class ServerApp {
 
  private:
   ServerConfig config_;
+  std::unique_ptr<DatabaseLock> db_lock_;  // held from before the store opens until after it closes
   std::unique_ptr<storage::Store> store_;
   std::unique_ptr<LocalExecutor> executor_;
   std::unique_ptr<RunService> service_;

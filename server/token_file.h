@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "server/caller.h"
+#include "server/cert_users.h"
 
 namespace fsdyn::server {
 
@@ -37,7 +38,14 @@ class TokenTable {
   // The single --token: role admin, user "admin". Any non-empty token is accepted (compatibility).
   void add_admin_token(const std::string& token);
 
-  bool empty() const { return entries_.empty(); }
+  // Verified client certificates as users (--cert-users, server/cert_users.h).
+  void set_cert_users(CertUserTable users) { cert_users_ = std::move(users); }
+  bool has_cert_users() const { return !cert_users_.empty(); }
+  // The caller of a call without a bearer token whose verified client certificate has this subject CN.
+  std::optional<Caller> authenticate_certificate(std::string_view common_name) const { return cert_users_.find(common_name); }
+
+  // No token and no certificate user: authentication is off.
+  bool empty() const { return entries_.empty() && cert_users_.empty(); }
   size_t size() const { return entries_.size(); }
 
   // The caller for an "authorization" value "Bearer <token>", or nullopt. Compares against every token in
@@ -46,6 +54,7 @@ class TokenTable {
 
  private:
   std::vector<TokenEntry> entries_;
+  CertUserTable cert_users_;
 };
 
 }  // namespace fsdyn::server

@@ -86,10 +86,20 @@ constexpr const char* kV3 = R"sql(
 CREATE INDEX runs_owner ON runs(owner, state, create_time);
 )sql";
 
+// Version 4 (on main, 4 is the batch-jobs migration: this one becomes 5 when both meet): the hash of the request that made a run, stored with its request_id, so that a request_id reused
+// with another payload is refused instead of answered with the old run (docs/api.md "Retries"). Runs stored
+// before have '' (not recorded): a retry of those is taken as the same request. runs_request_time serves the
+// pruning of expired request ids (create_time < cutoff among runs that still have one).
+constexpr const char* kV4 = R"sql(
+ALTER TABLE runs ADD COLUMN request_hash TEXT NOT NULL DEFAULT '';
+CREATE INDEX runs_request_time ON runs(create_time) WHERE request_id IS NOT NULL;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "runs, labels, channels, chunks", kV1},
     {2, "runs.note and the queue index", kV2},
     {3, "the owner index", kV3},
+    {4, "runs.request_hash and the request-id retention index", kV4},
 };
 
 void rollback_quietly(Db& db) { sqlite3_exec(db.raw(), "ROLLBACK", nullptr, nullptr, nullptr); }

@@ -9,7 +9,7 @@ namespace fsdyn::storage::detail {
 const char* const kRunColumns =
     "id, kind, title, spec, request_id, owner, priority, state, create_time, start_time, end_time, "
     "max_wall_time_ms, attempt, progress_sim_time, progress_fraction, progress_step, progress_eta, "
-    "progress_update_time, error_code, error_reason, error_message, error_metadata, summary, last_seq, note";
+    "progress_update_time, error_code, error_reason, error_message, error_metadata, summary, last_seq, note, request_hash";
 
 RunRecord read_run_columns(const Stmt& s) {
   RunRecord r;
@@ -39,6 +39,7 @@ RunRecord read_run_columns(const Stmt& s) {
   r.summary = std::string(s.blob(22));
   r.last_seq = s.int64(23);
   r.note = s.text(24);
+  r.request_hash = s.text(25);
   return r;
 }
 

@@ -204,10 +204,27 @@ RunPage SqliteStore::list_runs(const RunQuery& q) {
     where += " AND priority >= ?";
     params.emplace_back(static_cast<int64_t>(*q.min_priority));
   }
-  // Every order ends in a unique key (id), so pages never overlap while the matching set is unchanged.
+  // Every order ends in a unique key (id), so a cursor (the last row of the page before) names one place in
+  // it: the next page is the rows strictly after it, served by runs_create_time (create_time, id).
   const char* order = " ORDER BY create_time DESC, id DESC";
   if (q.order == RunQuery::Order::kCreateTimeAsc) order = " ORDER BY create_time ASC, id ASC";
   if (q.order == RunQuery::Order::kPriorityDesc) order = " ORDER BY priority DESC, create_time ASC, id ASC";
+  std::string after;
+  std::vector<Param> after_params;
+  if (q.after) {
+    const RunCursor& c = *q.after;
+    if (q.order == RunQuery::Order::kCreateTimeDesc) {
+      after = " AND (create_time < ? OR (create_time = ? AND id < ?))";
+      after_params = {Param(c.create_time), Param(c.create_time), Param(c.id)};
+    } else if (q.order == RunQuery::Order::kCreateTimeAsc) {
+      after = " AND (create_time > ? OR (create_time = ? AND id > ?))";
+      after_params = {Param(c.create_time), Param(c.create_time), Param(c.id)};
+    } else {
+      after = " AND (priority < ? OR (priority = ? AND (create_time > ? OR (create_time = ? AND id > ?))))";
+      const auto p = static_cast<int64_t>(c.priority);
+      after_params = {Param(p), Param(p), Param(c.create_time), Param(c.create_time), Param(c.id)};
+    }
+  }
 
   RunPage page;
   try {
@@ -219,9 +236,11 @@ RunPage SqliteStore::list_runs(const RunQuery& q) {
       if (count.step()) page.total = count.int64(0);
     }
     if (q.limit > 0) {
-      Stmt rows(db->raw(), std::string("SELECT ") + kRunColumns + " FROM runs" + where + order + " LIMIT ? OFFSET ?");
-      bind_all(rows, params);
-      int next = static_cast<int>(params.size()) + 1;
+      Stmt rows(db->raw(), std::string("SELECT ") + kRunColumns + " FROM runs" + where + after + order + " LIMIT ? OFFSET ?");
+      std::vector<Param> all = params;
+      all.insert(all.end(), after_params.begin(), after_params.end());
+      bind_all(rows, all);
+      int next = static_cast<int>(all.size()) + 1;
       rows.bind(next, static_cast<int64_t>(q.limit)).bind(next + 1, std::max<int64_t>(0, q.offset));
       while (rows.step()) page.runs.push_back(read_run_columns(rows));
     }
@@ -231,6 +250,13 @@ RunPage SqliteStore::list_runs(const RunQuery& q) {
     return {};
   }
   return page;
+}
+
+StatusOr<int64_t> SqliteStore::prune_request_ids(Micros created_before) {
+  auto pruned = std::make_shared<int64_t>(0);
+  Status st = queue_->call([created_before, pruned](WriterState& w) { return op_prune_request_ids(w, created_before, pruned.get()); });
+  if (!st.ok()) return st;
+  return *pruned;
 }
 
 Status SqliteStore::delete_run(const std::string& id) {
@@ -402,6 +428,25 @@ std::vector<ChannelRecord> SqliteStore::channels(const std::string& id) {
     while (s->step()) out.push_back({s->text(0), s->text(1), s->text(2), s->int64(3)});
   } catch (const SqlError& e) {
     log_error("channels " + id, e);
+    return {};
+  }
+  return out;
+}
+
+std::map<std::string, std::vector<ChannelRecord>> SqliteStore::channels_of(const std::vector<std::string>& ids) {
+  std::map<std::string, std::vector<ChannelRecord>> out;
+  if (ids.empty()) return out;
+  // One query for a whole page (at most 1000 ids, under SQLite's 32766 bound parameters).
+  std::string sql = "SELECT run_id, name, unit, description, samples FROM channels WHERE run_id IN (";
+  for (size_t i = 0; i < ids.size(); ++i) sql += i ? ", ?" : "?";
+  sql += ") ORDER BY run_id, channel_index";
+  try {
+    auto db = readers_.lease();
+    Stmt s(db->raw(), sql);
+    for (size_t i = 0; i < ids.size(); ++i) s.bind(static_cast<int>(i) + 1, std::string_view(ids[i]));
+    while (s.step()) out[s.text(0)].push_back({s.text(1), s.text(2), s.text(3), s.int64(4)});
+  } catch (const SqlError& e) {
+    log_error("channels_of", e);
     return {};
   }
   return out;

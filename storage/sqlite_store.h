@@ -28,6 +28,7 @@ class SqliteStore : public Store {
   StatusOr<RunRecord> get_run(const std::string& id) override;
   RunPage list_runs(const RunQuery& query) override;
   Status delete_run(const std::string& id) override;
+  StatusOr<int64_t> prune_request_ids(Micros created_before) override;
 
   std::optional<RunRecord> claim_next_run(const std::vector<std::string>& skip_owners) override;
   using Store::claim_next_run;
@@ -42,6 +43,7 @@ class SqliteStore : public Store {
   Status finish_run(const std::string& id, RunState state, const RunError& error, const std::string& summary) override;
 
   std::vector<ChannelRecord> channels(const std::string& id) override;
+  std::map<std::string, std::vector<ChannelRecord>> channels_of(const std::vector<std::string>& ids) override;
   std::vector<Chunk> read_chunks(const std::string& id, int64_t after_seq, const std::vector<int>& channel_filter,
                                  int64_t max_samples) override;
   Status read_series(const std::string& id, int channel_index, double t0, double t1, std::vector<double>* t,

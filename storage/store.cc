@@ -20,6 +20,17 @@ const char* to_string(RunState s) {
   return "STATE_UNSPECIFIED";
 }
 
+StatusOr<int64_t> Store::prune_request_ids(Micros) {
+  return Status::Unimplemented("this store does not expire request ids");
+}
+
+std::map<std::string, std::vector<ChannelRecord>> Store::channels_of(const std::vector<std::string>& ids) {
+  std::map<std::string, std::vector<ChannelRecord>> out;
+  for (const auto& id : ids)
+    if (auto c = channels(id); !c.empty()) out[id] = std::move(c);
+  return out;
+}
+
 std::unique_ptr<Store> Store::open(const std::string& path, const StoreOptions& options, Status* status) {
   return detail::SqliteStore::open(path, options, status);
 }

@@ -63,6 +63,10 @@ struct RunRecord {
   std::string title;
   std::string spec;        // serialized fsdyn.v1.RunSpec (opaque here)
   std::string request_id;  // empty if none
+  // Hash of the request that made the run (server-computed; empty = not recorded), stored with request_id so
+  // that a retry with the same request_id and another payload can be told from a true retry. Cleared with
+  // request_id by prune_request_ids.
+  std::string request_hash;
   std::string owner;
   std::map<std::string, std::string> labels;
   int priority = 0;
@@ -92,6 +96,15 @@ struct Chunk {
   std::vector<double> v;
 };
 
+// Where a page of ListRuns starts: the sort key of the last run of the page before (keyset paging). Rows
+// strictly after it in the query's order are returned, so a page never repeats or skips a run when runs are
+// added or deleted between pages (an offset would shift).
+struct RunCursor {
+  int priority = 0;       // used by Order::kPriorityDesc only
+  Micros create_time = 0;
+  std::string id;
+};
+
 // ListRuns query. Every field is an AND-ed filter; empty/unset = no filter.
 struct RunQuery {
   std::optional<std::string> kind;
@@ -104,7 +117,10 @@ struct RunQuery {
   std::optional<int> min_priority;
   enum class Order { kCreateTimeDesc, kCreateTimeAsc, kPriorityDesc } order = Order::kCreateTimeDesc;
   int limit = 50;
-  int64_t offset = 0;   // rows to skip (the server's opaque page token encodes it)
+  int64_t offset = 0;   // rows to skip (after `after`, when set)
+  // Keyset paging: only rows after this one in `order` (the server's opaque page token encodes it). Does
+  // not change RunPage::total, which counts every row matching the filters.
+  std::optional<RunCursor> after;
 };
 
 struct RunPage {
@@ -160,6 +176,10 @@ class Store {
   // reported as NotFound.
   virtual StatusOr<RunRecord> get_run(const std::string& id) = 0;
   virtual RunPage list_runs(const RunQuery& query) = 0;
+  // Forgets the request ids (and request hashes) of runs created before `created_before`: a later CreateRun
+  // with such an id makes a new run. The runs themselves stay. Returns how many ids were forgotten.
+  // (Request-id retention, docs/operations.md "Retries".) The default answers Unimplemented.
+  virtual StatusOr<int64_t> prune_request_ids(Micros created_before);
   // Deletes the run and all its channels and chunks. NotFound if absent; FailedPrecondition if RUNNING.
   virtual Status delete_run(const std::string& id) = 0;
 
@@ -204,6 +224,9 @@ class Store {
 
   // --- reads ---
   virtual std::vector<ChannelRecord> channels(const std::string& id) = 0;
+  // The channels of several runs at once (one ListRuns page): id -> channels, runs without channels absent.
+  // The default calls channels() once per id; a backend overrides it with one query.
+  virtual std::map<std::string, std::vector<ChannelRecord>> channels_of(const std::vector<std::string>& ids);
   // Chunks with seq > after_seq in seq order, at most max_samples samples in total (at least one chunk when
   // any exists). channel_filter: indexes to include, empty = all. Unknown run: empty.
   virtual std::vector<Chunk> read_chunks(const std::string& id, int64_t after_seq, const std::vector<int>& channel_filter,

@@ -83,7 +83,7 @@ Status op_insert_run(WriterState& w, const RunRecord& run, std::optional<RunReco
   {
     auto s = w.db.use(
         "INSERT INTO runs(id, kind, title, spec, request_id, owner, priority, state, create_time, "
-        "max_wall_time_ms, note) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "max_wall_time_ms, note, request_hash) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     s->bind(1, std::string_view(run.id)).bind(2, std::string_view(run.kind)).bind(3, std::string_view(run.title));
     s->bind_blob(4, run.spec.data(), run.spec.size());
     if (run.request_id.empty()) {
@@ -93,7 +93,7 @@ Status op_insert_run(WriterState& w, const RunRecord& run, std::optional<RunReco
     }
     s->bind(6, std::string_view(run.owner)).bind(7, run.priority).bind(8, static_cast<int>(RunState::kQueued));
     s->bind(9, run.create_time ? run.create_time : now_micros()).bind(10, run.max_wall_time_ms);
-    s->bind(11, std::string_view(run.note));
+    s->bind(11, std::string_view(run.note)).bind(12, std::string_view(run.request_hash));
     s->run();
   }
   for (const auto& [k, v] : run.labels) {
@@ -101,6 +101,15 @@ Status op_insert_run(WriterState& w, const RunRecord& run, std::optional<RunReco
     s->bind(1, std::string_view(run.id)).bind(2, std::string_view(k)).bind(3, std::string_view(v));
     s->run();
   }
+  return Status::Ok();
+}
+
+Status op_prune_request_ids(WriterState& w, Micros created_before, int64_t* pruned) {
+  auto s = w.db.use(
+      "UPDATE runs SET request_id = NULL, request_hash = '' WHERE request_id IS NOT NULL AND create_time < ?");
+  s->bind(1, created_before);
+  s->run();
+  *pruned = sqlite3_changes(w.db.raw());
   return Status::Ok();
 }
 

@@ -26,6 +26,7 @@ struct ChunkBatch {
 };
 
 Status op_insert_run(WriterState& w, const RunRecord& run, std::optional<RunRecord>* existing);
+Status op_prune_request_ids(WriterState& w, Micros created_before, int64_t* pruned);
 Status op_claim_next_run(WriterState& w, const std::vector<std::string>& skip_owners, std::optional<RunRecord>* claimed);
 Status op_requeue_interrupted(WriterState& w, std::vector<std::string>* requeued, std::vector<std::string>* cancelled);
 Status op_requeue_run(WriterState& w, const std::string& id, const std::string& note);

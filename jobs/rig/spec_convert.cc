@@ -1,6 +1,7 @@
 #include "jobs/rig/spec_convert.h"
 
 #include <cmath>
+#include <cstdlib>
 
 #include "solvers/rig/equilibrium.h"
 #include "solvers/rig/pendulum_analogy.h"
@@ -111,8 +112,28 @@ void to_params(const fsdyn::v1::RigSpec& s, FieldViolations& v, fsdyn::rig::RigP
       p.pendulum_length = 1;
       break;
   }
-  fsdyn::rig::validate(p, v);
+  if (!us) {
+    fsdyn::rig::validate(p, v);
+  } else {
+    // The solver checks SI values; a US-units file is told the value it wrote (issue 14 part 5).
+    FieldViolations si;
+    fsdyn::rig::validate(p, si);
+    for (const auto& e : si.list()) v.add(e.field, quote_as_written(e.field, e.description, s.units()));
+  }
   *out = p;
+}
+
+std::string quote_as_written(const std::string& field, const std::string& description, fsdyn::v1::RigSpec::Units units) {
+  const double f = field == "pendulum.tank_radius" ? sweep_parameter_factor("pendulum.length", units)
+                                                  : sweep_parameter_factor(field, units);
+  const auto got = description.rfind(", got ");
+  if (f == 1 || got == std::string::npos) return description;
+  char* end = nullptr;
+  const std::string value = description.substr(got + 6);
+  const double si = std::strtod(value.c_str(), &end);
+  if (end == value.c_str() || *end != '\0') return description;
+  return description.substr(0, got) + " (in SI units), got " + FieldViolations::format(si / f) + " as written (" +
+         FieldViolations::format(si) + " in SI)";
 }
 
 double sweep_parameter_factor(const std::string& name, fsdyn::v1::RigSpec::Units units) {

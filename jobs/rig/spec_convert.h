@@ -28,6 +28,10 @@ double standard_gravity_si(const fsdyn::v1::RigSpec& spec);
 // SI factor of a sweep parameter given in the spec's unit system (1 for angles, rates and unknown names).
 double sweep_parameter_factor(const std::string& name, fsdyn::v1::RigSpec::Units units);
 
+// A solver's rule on an SI value ("must be > 0, got -0.3048") quoting the value as the spec wrote it in
+// `units` ("... got -1 as written (-0.3048 in SI)"); unchanged for SI specs and unitless fields.
+std::string quote_as_written(const std::string& field, const std::string& description, fsdyn::v1::RigSpec::Units units);
+
 // Fills *out from a SweepSpec (base converted to SI, axis values converted with the base's units);
 // paths relative to the SweepSpec ("base.upper.mass", "axes[0].count").
 void to_sweep_params(const fsdyn::v1::SweepSpec& spec, FieldViolations& v, fsdyn::rig::SweepParams* out);

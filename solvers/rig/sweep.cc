@@ -204,7 +204,8 @@ SolverOutcome run_sweep(const SweepParams& s, SolverContext& ctx) {
   const std::vector<SweepPoint> pts = evaluate_all(
       s,
       [&](int64_t done) {
-        ctx.report_progress(static_cast<double>(done), static_cast<double>(done) / n, done);
+        // A sweep has no simulated time: progress is the points done (step) out of n (fraction).
+        ctx.report_progress(0.0, static_cast<double>(done) / n, done);
         return ctx.stop_requested();
       },
       &stopped);
@@ -260,7 +261,9 @@ SolverOutcome run_sweep(const SweepParams& s, SolverContext& ctx) {
     f << sweep_csv(s, pts);
   }
   if (stopped) return SolverOutcome::stopped(0, 0);
-  return SolverOutcome::completed(n, static_cast<double>(n));
+  // No simulated time (the server shows an outcome's time as the run's sim_time): the points are the steps.
+  ctx.report_progress(0.0, 1.0, n);
+  return SolverOutcome::completed(n, 0.0);
 }
 
 }  // namespace fsdyn::rig

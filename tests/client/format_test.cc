@@ -1,5 +1,6 @@
 // Output formats (client/history_format.h, client/run_format.h). Reference values are worked by hand in
 // each test; CSV numbers use 17 significant digits, enough to round-trip any float64 (IEEE 754, 5.12.2).
+#include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -92,6 +93,25 @@ TEST(RunFormat, JsonUsesLowerCamelCase) {
   fsdyn::v1::Run r;
   r.set_last_seq(7);
   EXPECT_NE(to_json(r).find("\"lastSeq\": \"7\""), std::string::npos);
+}
+
+// Issue 14 part 5: a summary entry whose value is 0 keeps its number in JSON (proto3 JSON leaves defaults
+// out, and main printed {"key": "peak", "unit": "m"}: neither a number nor a text). Parsed back, the entry
+// is the same.
+TEST(RunFormat, JsonKeepsASummaryValueOfZero) {
+  fsdyn::v1::Run r;
+  auto* e = r.add_summary();
+  e->set_key("peak_beta");
+  e->set_number(0);
+  e->set_unit("rad");
+  const std::string json = to_json(r);
+  EXPECT_NE(json.find("\"number\": 0"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"text\": \"\""), std::string::npos) << json;
+  fsdyn::v1::Run back;
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(json, &back).ok());
+  ASSERT_EQ(back.summary_size(), 1);
+  EXPECT_EQ(back.summary(0).number(), 0);
+  EXPECT_EQ(back.summary(0).key(), "peak_beta");
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ target_compile_definitions(fsdyn_integration_harness PRIVATE
   FSDYN_TEST_FSDYND="$<TARGET_FILE:fsdynd>" FSDYN_TEST_CLI="$<TARGET_FILE:fsdyn>")
 add_dependencies(fsdyn_integration_harness fsdynd fsdyn)
 
-add_executable(fsdyn_integration_tests cli_test.cc grpc_test.cc http_test.cc crash_test.cc)
+add_executable(fsdyn_integration_tests cli_test.cc grpc_test.cc http_test.cc crash_test.cc defects_test.cc)
 target_link_libraries(fsdyn_integration_tests PRIVATE fsdyn_integration_harness GTest::gtest_main
   nlohmann_json::nlohmann_json fmt::fmt SQLite::SQLite3)
 if(FSDYN_HTTPLIB)
@@ -81,3 +81,10 @@ if(py_ok)
 else()
   message(STATUS "tests/integration: no python3 with grpcio/protobuf or no grpc_python_plugin; Python client test skipped")
 endif()
+
+# make install and the Debian package (tests/integration/install_test.sh): the install layout in make test
+# (a few seconds); the .deb, which compresses the binaries, in `ctest -L package`.
+add_test(NAME integration.make_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(integration.make_install PROPERTIES LABELS integration TIMEOUT 120)
+add_test(NAME package.debian COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} --package)
+set_tests_properties(package.debian PROPERTIES LABELS package SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -47,7 +47,7 @@ TEST(StoreOpen, NewFileGetsWalPagesAndEveryMigration) {
   EXPECT_EQ(query(path, "PRAGMA journal_mode"), "wal");
   EXPECT_EQ(query(path, "PRAGMA page_size"), "16384");
   EXPECT_EQ(query(path, "SELECT count(*) FROM schema_migrations"), std::to_string(detail::latest_schema_version()));
-  EXPECT_EQ(query(path, "SELECT max(version) FROM schema_migrations"), "3");
+  EXPECT_EQ(query(path, "SELECT max(version) FROM schema_migrations"), std::to_string(detail::latest_schema_version()));
   EXPECT_EQ(query(path, "SELECT count(*) FROM sqlite_master WHERE name IN ('chunks_time', 'chunks_seq', 'runs_queue', "
                         "'runs_request_id', 'runs_owner')"),
             "5");
@@ -69,7 +69,7 @@ TEST(StoreOpen, VersionOneDatabaseIsMigratedAndKeepsItsData) {
   EXPECT_EQ(query(path, "SELECT count(*) FROM pragma_table_info('runs') WHERE name = 'note'"), "0");
   auto store = open_store(dir, {}, "old.db");
   ASSERT_TRUE(store);
-  EXPECT_EQ(query(path, "SELECT max(version) FROM schema_migrations"), "3");
+  EXPECT_EQ(query(path, "SELECT max(version) FROM schema_migrations"), std::to_string(detail::latest_schema_version()));
   auto r = store->get_run("old");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->kind, "slosh");
@@ -85,6 +85,7 @@ TEST(StoreOpen, NewerSchemaIsRefusedAndLeftUntouched) {
   TempDir dir;
   const std::string path = dir.file("t.db");
   { open_store(dir); }
+  const int applied = std::stoi(query(path, "SELECT count(*) FROM schema_migrations"));
   query(path, "INSERT INTO schema_migrations VALUES(99, 'from the future', 0)");
   Status st;
   auto store = Store::open(path, {}, &st);
@@ -92,7 +93,7 @@ TEST(StoreOpen, NewerSchemaIsRefusedAndLeftUntouched) {
   EXPECT_EQ(st.code, Status::Code::kFailedPrecondition);
   EXPECT_NE(st.message.find("schema version 99"), std::string::npos) << st.message;
   EXPECT_NE(st.message.find("newer"), std::string::npos) << st.message;
-  EXPECT_EQ(query(path, "SELECT count(*) FROM schema_migrations"), "4");
+  EXPECT_EQ(query(path, "SELECT count(*) FROM schema_migrations"), std::to_string(applied + 1));  // untouched
 }
 
 TEST(StoreOpen, NotADatabaseIsDataLoss) {
