@@ -17,8 +17,8 @@ add_custom_command(
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json ${CMAKE_CURRENT_SOURCE_DIR}/embed_file.cmake)
 
 add_library(fsdyn_server_core STATIC
-  api_error.cc caller.cc cert_users.cc database_lock.cc decimate.cc executor.cc grpc_service.cc http_gateway.cc log.cc owner_scoped_store.cc
-  http_task_queue.cc page_token.cc process_memory.cc run_context.cc run_convert.cc run_filter.cc run_artifacts.cc run_service.cc server_app.cc spec_checks.cc
+  caller.cc cert_users.cc database_lock.cc decimate.cc executor.cc grpc_service.cc http_gateway.cc log.cc owner_scoped_store.cc
+  http_task_queue.cc page_token.cc process_memory.cc status_mapping.cc run_context.cc run_convert.cc run_filter.cc run_artifacts.cc run_service.cc server_app.cc spec_checks.cc
   token_file.cc ${openapi_cc})
 target_include_directories(fsdyn_server_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsdyn_server_core PUBLIC fsdyn_jobs fsdyn_storage fsdyn_examples fsdyn_proto

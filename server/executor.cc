@@ -2,7 +2,6 @@
 
 #include <filesystem>
 
-#include <grpcpp/support/status.h>
 
 #include "jobs/kinds.h"
 #include "server/log.h"
@@ -12,7 +11,8 @@ namespace fsdyn::server {
 
 namespace {
 
-storage::RunError make_error(grpc::StatusCode code, std::string reason, std::string message, int64_t step, double time) {
+// A run's error as stored: the canonical code of the outcome (base/status.h; the transports map it).
+storage::RunError make_error(Status::Code code, std::string reason, std::string message, int64_t step, double time) {
   storage::RunError e;
   e.code = static_cast<int>(code);
   e.reason = std::move(reason);
@@ -143,7 +143,7 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
   const jobs::JobKind* kind = nullptr;
   if (!spec.ParseFromString(run.spec) || !(kind = jobs::find_job_kind(spec.kind_case()))) {
     state = storage::RunState::kFailed;
-    error = make_error(grpc::StatusCode::INTERNAL, "UNKNOWN_KIND", "this server cannot run kind '" + run.kind + "'", 0, 0);
+    error = make_error(Status::Code::kInternal, "UNKNOWN_KIND", "this server cannot run kind '" + run.kind + "'", 0, 0);
   } else {
     SolverOutcome outcome;
     try {
@@ -159,9 +159,10 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
       outcome = SolverOutcome::failed("STORAGE_ERROR", ex.what(), outcome.step, outcome.time);
     }
     // Samples that could not be stored fail the run whatever the solver said: its history is incomplete.
-    if (const storage::Status ws = ctx.storage_status(); !ws.ok()) {
-      const bool full = ws.code == storage::Status::Code::kResourceExhausted;
-      outcome = SolverOutcome::failed(full ? "DISK_FULL" : "STORAGE_ERROR",
+    if (const Status ws = ctx.status(); !ws.ok()) {
+      const bool full = ws.code == Status::Code::kResourceExhausted;
+      const bool misuse = ws.code == Status::Code::kInternal;  // the solver broke the SolverContext contract
+      outcome = SolverOutcome::failed(full ? "DISK_FULL" : (misuse ? "INTERNAL" : "STORAGE_ERROR"),
                                       std::string(full ? "the database is full (its disk, or --db-max-bytes); samples from t = "
                                                        : "storing samples failed; samples from t = ") +
                                           std::to_string(outcome.time) + " on may be missing: " + ws.message,
@@ -184,11 +185,11 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
         switch (signal->reason()) {
           case StopReason::kCancel:
             state = storage::RunState::kCancelled;
-            error = make_error(grpc::StatusCode::CANCELLED, "CANCELLED", "cancelled by request", outcome.step, outcome.time);
+            error = make_error(Status::Code::kCancelled, "CANCELLED", "cancelled by request", outcome.step, outcome.time);
             break;
           case StopReason::kWallTime:
             state = storage::RunState::kFailed;
-            error = make_error(grpc::StatusCode::DEADLINE_EXCEEDED, "WALL_TIME_EXCEEDED",
+            error = make_error(Status::Code::kDeadlineExceeded, "WALL_TIME_EXCEEDED",
                                "run exceeded its wall-time limit of " + std::to_string(wall.count() / 1000.0) + " s",
                                outcome.step, outcome.time);
             break;
@@ -198,19 +199,19 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
           case StopReason::kStorage:  // replaced by the DISK_FULL / STORAGE_ERROR outcome above
           case StopReason::kNone:
             state = storage::RunState::kFailed;
-            error = make_error(grpc::StatusCode::INTERNAL, "STOPPED", "solver stopped without a stop request", outcome.step,
+            error = make_error(Status::Code::kInternal, "STOPPED", "solver stopped without a stop request", outcome.step,
                                outcome.time);
             break;
         }
         break;
       case SolverStatus::kDiverged:
         state = storage::RunState::kFailed;
-        error = make_error(grpc::StatusCode::ABORTED, outcome.reason.empty() ? "SOLVER_DIVERGED" : outcome.reason,
+        error = make_error(Status::Code::kAborted, outcome.reason.empty() ? "SOLVER_DIVERGED" : outcome.reason,
                            outcome.message, outcome.step, outcome.time);
         break;
       case SolverStatus::kFailed:
         state = storage::RunState::kFailed;
-        error = make_error(outcome.reason == "DISK_FULL" ? grpc::StatusCode::RESOURCE_EXHAUSTED : grpc::StatusCode::ABORTED,
+        error = make_error(outcome.reason == "DISK_FULL" ? Status::Code::kResourceExhausted : Status::Code::kAborted,
                            outcome.reason.empty() ? "SOLVER_FAILED" : outcome.reason, outcome.message, outcome.step,
                            outcome.time);
         break;
@@ -231,7 +232,7 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
     }
     // requeue_run refuses a CANCELLING run (cancelled during the drain): end it CANCELLED, do not rerun it.
     state = storage::RunState::kCancelled;
-    error = make_error(grpc::StatusCode::CANCELLED, "CANCELLED", "cancelled while the server shut down", 0, 0);
+    error = make_error(Status::Code::kCancelled, "CANCELLED", "cancelled while the server shut down", 0, 0);
   }
   fsdyn::v1::Run holder;
   *holder.mutable_summary() = ctx.summary();
@@ -242,7 +243,7 @@ void LocalExecutor::execute(const storage::RunRecord& run) {
     storage::RunError fallback = error;
     if (state == storage::RunState::kSucceeded) {
       state = storage::RunState::kFailed;
-      fallback = make_error(grpc::StatusCode::RESOURCE_EXHAUSTED, "DISK_FULL", "the run's outcome could not be stored: " + st.message, 0, 0);
+      fallback = make_error(Status::Code::kResourceExhausted, "DISK_FULL", "the run's outcome could not be stored: " + st.message, 0, 0);
     }
     st = store_.finish_run(run.id, state, fallback, std::string());
   }

@@ -2,6 +2,8 @@
 
 #include <grpc/grpc_security_constants.h>
 
+#include "server/status_mapping.h"
+
 namespace fsdyn::server {
 
 std::string peer_host(const std::string& peer) {
@@ -31,10 +33,10 @@ namespace {
 template <typename T, typename Call>
 grpc::Status answer(const grpc::ServerContext* ctx, const std::shared_ptr<const TokenTable>& tokens, T* out, Call&& call) {
   auto caller = authenticate_call(*ctx, tokens.get());
-  if (!caller) return to_grpc_status(ApiError::unauthenticated());
+  if (!caller) return to_grpc_status(api::unauthenticated());
   CallerScope scope(std::move(*caller));
   auto result = call();
-  if (!result.ok()) return to_grpc_status(result.error());
+  if (!result.ok()) return to_grpc_status(result.status());
   *out = std::move(result.value());
   return grpc::Status::OK;
 }
@@ -65,12 +67,12 @@ grpc::Status GrpcRunsService::WaitRun(grpc::ServerContext* c, const fsdyn::v1::W
 grpc::Status GrpcRunsService::StreamRunResults(grpc::ServerContext* c, const fsdyn::v1::StreamRunResultsRequest* r,
                                                grpc::ServerWriter<fsdyn::v1::ResultChunk>* writer) {
   auto caller = authenticate_call(*c, token_.get());
-  if (!caller) return to_grpc_status(ApiError::unauthenticated());
+  if (!caller) return to_grpc_status(api::unauthenticated());
   CallerScope scope(std::move(*caller));
   auto err = service_.stream_results(
       *r, [&](const fsdyn::v1::ResultChunk& chunk) { return writer->Write(chunk); }, [&] { return c->IsCancelled(); });
   if (err) return to_grpc_status(*err);
-  if (service_.draining()) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is draining; resume with after_seq elsewhere or later");
+  if (service_.draining()) return to_grpc_status(Status::Unavailable("server is draining; resume with after_seq elsewhere or later"));
   return grpc::Status::OK;
 }
 grpc::Status GrpcRunsService::ReadTimeHistory(grpc::ServerContext* c, const fsdyn::v1::ReadTimeHistoryRequest* r, fsdyn::v1::TimeHistory* o) {

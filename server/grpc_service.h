@@ -1,6 +1,6 @@
 // The gRPC transport of the Runs and Analysis services: each method authenticates the call's bearer token
-// (TokenTable), serves it as that caller (CallerScope), calls RunService and maps an ApiError to a
-// grpc::Status with google.rpc details. Nothing else lives here.
+// (TokenTable), serves it as that caller (CallerScope), calls RunService and maps its Status to a
+// grpc::Status with google.rpc details (server/status_mapping.h). Nothing else lives here.
 #pragma once
 
 #include <memory>

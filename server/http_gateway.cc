@@ -23,8 +23,8 @@ namespace {
 using google::protobuf::util::JsonParseOptions;
 
 template <typename T>
-void send(httplib::Response& res, const ApiResult<T>& r) {
-  if (!r.ok()) return send_error(res, r.error());
+void send(httplib::Response& res, const StatusOr<T>& r) {
+  if (!r.ok()) return send_error(res, r.status());
   res.status = 200;
   res.set_content(to_json(r.value()), "application/json");
 }
@@ -36,7 +36,7 @@ bool parse_body(const httplib::Request& req, google::protobuf::Message* m, httpl
   o.ignore_unknown_fields = false;
   auto st = google::protobuf::util::JsonStringToMessage(req.body, m, o);
   if (st.ok()) return true;
-  send_error(res, ApiError::invalid_argument("request body is not a valid " + m->GetDescriptor()->name() + ": " + std::string(st.message()),
+  send_error(res, api::invalid_argument("request body is not a valid " + m->GetDescriptor()->name() + ": " + std::string(st.message()),
                                              {{"body", std::string(st.message())}}));
   return false;
 }
@@ -128,17 +128,14 @@ HttpGateway::HttpGateway(RunService& service, const LocalExecutor& executor, Htt
   install_routes();
 }
 
-bool HttpGateway::valid(std::string* error) const {
-  if (options_.tls_cert.empty() != options_.tls_key.empty()) {
-    *error = "HTTPS needs both --tls-cert and --tls-key";
-    return false;
-  }
-  if (!server_->is_valid()) {
-    *error = "cannot load the TLS certificate " + options_.tls_cert + ", key " + options_.tls_key +
-             (options_.tls_client_ca.empty() ? "" : " or client CA " + options_.tls_client_ca) + " for HTTPS";
-    return false;
-  }
-  return true;
+Status HttpGateway::valid() const {
+  if (options_.tls_cert.empty() != options_.tls_key.empty())
+    return Status::FailedPrecondition("HTTPS needs both --tls-cert and --tls-key");
+  if (!server_->is_valid())
+    return Status::FailedPrecondition("cannot load the TLS certificate " + options_.tls_cert + ", key " + options_.tls_key +
+                                      (options_.tls_client_ca.empty() ? "" : " or client CA " + options_.tls_client_ca) +
+                                      " for HTTPS");
+  return Status::Ok();
 }
 
 HttpGateway::~HttpGateway() { stop(); }
@@ -183,10 +180,9 @@ void HttpGateway::install_routes() {
     if (req.path == "/healthz" || req.path == "/v1/openapi.json") return httplib::Server::HandlerResponse::Unhandled;
     // Before the body is read: a form-encoded body would be parsed (and refused over 8 KiB) as a form.
     if ((req.method == "POST" || req.method == "PUT" || req.method == "PATCH") && !json_content_type(req.get_header_value("Content-Type"))) {
-      ApiError e = ApiError::invalid_argument("the request body must be JSON: send it with Content-Type: application/json (curl: -H 'Content-Type: application/json'), not " + req.get_header_value("Content-Type"),
+      Status e = api::invalid_argument("the request body must be JSON: send it with Content-Type: application/json (curl: -H 'Content-Type: application/json'), not " + req.get_header_value("Content-Type"),
                                               {{"Content-Type", "must be application/json"}});
-      e.reason = "UNSUPPORTED_MEDIA_TYPE";
-      e.http_status_override = 415;
+      e.reason = "UNSUPPORTED_MEDIA_TYPE";  // HTTP 415 (server/status_mapping.h)
       res.set_header("Accept", "application/json");
       send_error(res, e);
       return httplib::Server::HandlerResponse::Handled;
@@ -206,15 +202,11 @@ void HttpGateway::install_routes() {
     if (!caller) {
       ++service_.mutable_counters().calls_unauthenticated;
       res.set_header("WWW-Authenticate", "Bearer");
-      send_error(res, ApiError::unauthenticated());
+      send_error(res, api::unauthenticated());
       return httplib::Server::HandlerResponse::Handled;
     }
     if (req.path == "/metrics" && !caller->admin) {
-      ApiError e;
-      e.code = grpc::StatusCode::PERMISSION_DENIED;
-      e.message = "/metrics needs an admin token";
-      e.reason = "ADMIN_ONLY";
-      send_error(res, e);
+      send_error(res, Status::PermissionDenied("/metrics needs an admin token").with_reason("ADMIN_ONLY"));
       return httplib::Server::HandlerResponse::Handled;
     }
     set_thread_caller(std::move(*caller));
@@ -222,21 +214,9 @@ void HttpGateway::install_routes() {
   });
   s.set_error_handler([max_body](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;
-    ApiError e;
-    if (res.status == 413) {
-      e = ApiError::resource_exhausted("max_request_bytes", "request body is larger than the limit of max_request_bytes = " +
-                                                                std::to_string(max_body) + " bytes",
-                                       413);
-    } else if (res.status == 404) {
-      e.code = grpc::StatusCode::NOT_FOUND;
-      e.message = "no route for " + req.method + " " + req.path + " (see /v1/openapi.json)";
-      e.reason = "NO_ROUTE";
-    } else {
-      e.code = grpc::StatusCode::UNKNOWN;
-      e.message = "HTTP error " + std::to_string(res.status);
-      e.http_status_override = res.status;
-    }
-    send_error(res, e);
+    const HttpError e = http_transport_error(res.status, req.method, req.path, max_body);
+    res.status = e.status;
+    res.set_content(e.body, "application/json");
   });
   s.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
     std::string what = "unknown";
@@ -246,7 +226,7 @@ void HttpGateway::install_routes() {
       what = ex.what();
     } catch (...) {
     }
-    send_error(res, ApiError::internal("internal error: " + what));
+    send_error(res, api::internal("internal error: " + what));
   });
 
   s.Post("/v1/runs", [this](const httplib::Request& req, httplib::Response& res) {
@@ -259,7 +239,7 @@ void HttpGateway::install_routes() {
     int64_t n = 0;
     if (req.has_param("page_size")) {
       if (!parse_int(req.get_param_value("page_size"), &n))
-        return send_error(res, ApiError::invalid_argument("page_size must be an integer", {{"page_size", "must be an integer"}}));
+        return send_error(res, api::invalid_argument("page_size must be an integer", {{"page_size", "must be an integer"}}));
       r.set_page_size(static_cast<int32_t>(n));
     }
     r.set_page_token(req.get_param_value("page_token"));
@@ -296,20 +276,20 @@ void HttpGateway::install_routes() {
     const std::string last_event = req.get_header_value("Last-Event-ID");
     const std::string after_text = req.has_param("after_seq") ? req.get_param_value("after_seq") : last_event;
     if (!after_text.empty() && !parse_int(after_text, &after))
-      return send_error(res, ApiError::invalid_argument("after_seq must be an integer", {{"after_seq", "must be an integer"}}));
+      return send_error(res, api::invalid_argument("after_seq must be an integer", {{"after_seq", "must be an integer"}}));
     r.set_after_seq(after);
     for (const auto& c : split_csv(req.get_param_value("channels"))) r.add_channels(c);
     const std::string format = req.has_param("format") ? req.get_param_value("format") : "sse";
     if (format != "sse" && format != "ndjson")
-      return send_error(res, ApiError::invalid_argument("format must be sse or ndjson", {{"format", "must be sse or ndjson"}}));
+      return send_error(res, api::invalid_argument("format must be sse or ndjson", {{"format", "must be sse or ndjson"}}));
     // Check existence and channels before committing to a 200 stream.
     fsdyn::v1::GetRunRequest probe;
     probe.set_id(r.id());
     auto run = service_.get_run(probe);
-    if (!run.ok()) return send_error(res, run.error());
+    if (!run.ok()) return send_error(res, run.status());
     // The stream's slot is taken now, while a refusal can still be a 429 status line.
     auto lease = service_.acquire_stream_lease();
-    if (!lease.ok()) return send_error(res, lease.error());
+    if (!lease.ok()) return send_error(res, lease.status());
     const bool sse = format == "sse";
     res.set_header("Cache-Control", "no-cache");
     res.set_chunked_content_provider(sse ? "text/event-stream" : "application/x-ndjson",
@@ -358,9 +338,9 @@ void HttpGateway::install_routes() {
     }
     const std::string format = req.has_param("format") ? req.get_param_value("format") : "json";
     if (format != "json" && format != "csv") bad.push_back({"format", "must be json or csv"});
-    if (!bad.empty()) return send_error(res, ApiError::invalid_argument("bad query parameters", bad));
+    if (!bad.empty()) return send_error(res, api::invalid_argument("bad query parameters", bad));
     auto h = service_.read_time_history(r);
-    if (!h.ok()) return send_error(res, h.error());
+    if (!h.ok()) return send_error(res, h.status());
     if (format == "csv") {
       res.set_content(history_csv(h.value()), "text/csv");
     } else {
@@ -381,7 +361,7 @@ void HttpGateway::install_routes() {
   });
   s.Get("/healthz", [this](const httplib::Request&, httplib::Response& res) {
     const bool serving = !service_.draining();
-    res.status = serving ? 200 : 503;
+    res.status = serving ? 200 : http_status_of(api::draining("draining"));  // 503
     res.set_content(serving ? R"({"status":"SERVING"})" : R"({"status":"NOT_SERVING"})", "application/json");
   });
   s.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {

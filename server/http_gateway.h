@@ -41,8 +41,8 @@ class HttpGateway {
   HttpGateway(RunService& service, const LocalExecutor& executor, HttpOptions options);
   ~HttpGateway();
 
-  // False (with *error) when the TLS files cannot be loaded; check before bind().
-  bool valid(std::string* error) const;
+  // FailedPrecondition naming the files when the TLS files cannot be loaded; check before bind().
+  Status valid() const;
 
   // Binds the port; returns the port taken, or -1 on failure.
   int bind();

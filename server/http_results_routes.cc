@@ -38,16 +38,16 @@ void int_param(const httplib::Request& req, const char* name, int* out, std::vec
 }
 
 // GetRun + ReadTimeHistory (all channels; decimated to max_points when > 0).
-std::optional<ApiError> load(RunService& service, const std::string& id, int max_points, results::RunData* out) {
+std::optional<Status> load(RunService& service, const std::string& id, int max_points, results::RunData* out) {
   fsdyn::v1::GetRunRequest g;
   g.set_id(id);
   auto run = service.get_run(g);
-  if (!run.ok()) return run.error();
+  if (!run.ok()) return run.status();
   fsdyn::v1::ReadTimeHistoryRequest h;
   h.set_id(run.value().id());
   h.set_max_points(max_points);
   auto history = service.read_time_history(h);
-  if (!history.ok()) return history.error();
+  if (!history.ok()) return history.status();
   *out = results::make_run_data(run.value(), history.value());
   return std::nullopt;
 }
@@ -75,16 +75,16 @@ void send_vof_slice(RunService& service, const httplib::Request& req, httplib::R
   o.title = req.get_param_value("title");
   if (req.has_param("array")) o.array = req.get_param_value("array");
   if (!req.has_param("artifact")) bad.push_back({"artifact", "the vof view draws a field file: name one from /artifacts"});
-  if (!bad.empty()) return send_error(res, ApiError::invalid_argument("bad query parameters", bad));
+  if (!bad.empty()) return send_error(res, api::invalid_argument("bad query parameters", bad));
   fsdyn::v1::ReadRunArtifactRequest a;
   a.set_id(req.matches[1]);
   a.set_name(req.get_param_value("artifact"));
   auto file = service.read_run_artifact(a);
-  if (!file.ok()) return send_error(res, file.error());
+  if (!file.ok()) return send_error(res, file.status());
   FieldViolations v;
   std::optional<results::Figure> figure;
   if (auto image = results::parse_vti(file.value().content(), "artifact", v)) figure = results::vof_slice(*image, o, v);
-  if (!figure) return send_error(res, ApiError::invalid_argument("cannot draw this slice", query_names(v)));
+  if (!figure) return send_error(res, api::invalid_argument("cannot draw this slice", query_names(v)));
   res.set_content(results::render(*figure, format), results::mime_type(format));
 }
 
@@ -113,7 +113,7 @@ void install_results_routes(httplib::Server& s, RunService& service) {
     std::vector<std::string> ids = {req.matches[1]};
     for (const auto& id : split_csv(req.get_param_value("runs"))) ids.push_back(id);
     if (ids.size() > 16) bad.push_back({"runs", "at most 15 further runs in one plot"});
-    if (!bad.empty()) return send_error(res, ApiError::invalid_argument("bad query parameters", bad));
+    if (!bad.empty()) return send_error(res, api::invalid_argument("bad query parameters", bad));
     // Line plots need no more than a few points per pixel column; other views read every sample.
     const bool line = r.view == "line" || (r.view == "auto" && !r.channels.empty());
     const int max_points = line ? 4 * (r.width > 0 ? r.width : 800) : 0;
@@ -122,14 +122,14 @@ void install_results_routes(httplib::Server& s, RunService& service) {
       if (auto e = load(service, ids[i], max_points, &runs[i])) return send_error(res, *e);
     FieldViolations v;
     const auto figure = results::make_view(runs, r, v);
-    if (!figure) return send_error(res, ApiError::invalid_argument("cannot draw this plot", query_names(v)));
+    if (!figure) return send_error(res, api::invalid_argument("cannot draw this plot", query_names(v)));
     res.set_content(results::render(*figure, *format), results::mime_type(*format));
   });
   s.Get(R"(/v1/runs/([^/:]+)/artifacts)", [&service](const httplib::Request& req, httplib::Response& res) {
     fsdyn::v1::ListRunArtifactsRequest r;
     r.set_id(req.matches[1]);
     auto list = service.list_run_artifacts(r);
-    if (!list.ok()) return send_error(res, list.error());
+    if (!list.ok()) return send_error(res, list.status());
     res.set_content(to_json(list.value()), "application/json");
   });
   // Raw bytes (not the base64 of the JSON mapping): a .vti or .pvd that ParaView opens as downloaded. The
@@ -140,7 +140,7 @@ void install_results_routes(httplib::Server& s, RunService& service) {
     r.set_id(req.matches[1]);
     r.set_name(req.matches[2]);
     auto file = service.read_run_artifact(r);
-    if (!file.ok()) return send_error(res, file.error());
+    if (!file.ok()) return send_error(res, file.status());
     res.set_header("Content-Disposition", "attachment; filename=\"" + file.value().name() + "\"");
     res.set_content(std::move(*file.value().mutable_content()), "application/octet-stream");
   });
@@ -155,7 +155,7 @@ void install_results_routes(httplib::Server& s, RunService& service) {
     }
     std::string error;
     std::string bytes = results::hdf5_bytes(run, &error);
-    if (!error.empty()) return send_error(res, ApiError::internal(error));
+    if (!error.empty()) return send_error(res, api::internal(error));
     res.set_header("Content-Disposition", "attachment; filename=\"" + id + ".h5\"");
     res.set_content(std::move(bytes), "application/x-hdf5");
   });

@@ -11,13 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "server/api_error.h"
+#include "server/api_status.h"
+#include "server/status_mapping.h"
 
 namespace fsdyn::server {
 
-inline void send_error(httplib::Response& res, const ApiError& e) {
-  res.status = e.http_status_override ? e.http_status_override : http_status_for(e.code);
-  res.set_content(to_http_json(e), "application/json");
+inline void send_error(httplib::Response& res, const Status& e) {
+  const HttpError answer = to_http(e);
+  res.status = answer.status;
+  res.set_content(answer.body, "application/json");
 }
 
 // A message in the protobuf JSON mapping, every primitive field printed (also zeros), as every route answers.

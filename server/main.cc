@@ -72,10 +72,9 @@ int main(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
   ServerApp server(cfg);
-  std::string error;
-  if (!server.start(&error)) {
-    log_event(LogLevel::kError, "start_failed", {{"error", error}});
-    std::cerr << "fsdynd: " << error << "\n";
+  if (const fsdyn::Status started = server.start(); !started.ok()) {
+    log_event(LogLevel::kError, "start_failed", {{"error", started.message}});
+    std::cerr << "fsdynd: " << started.message << "\n";
     return 1;
   }
   std::printf("fsdynd ready grpc_port=%d http_port=%d\n", server.grpc_port(), server.http_port());

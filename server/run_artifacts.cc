@@ -30,26 +30,26 @@ fsdyn::v1::ListRunArtifactsResponse list_artifact_files(const std::string& dir) 
   return out;
 }
 
-ApiResult<fsdyn::v1::RunArtifact> read_artifact_file(const std::string& dir, const std::string& name,
+StatusOr<fsdyn::v1::RunArtifact> read_artifact_file(const std::string& dir, const std::string& name,
                                                      int64_t max_bytes) {
   // A name is one path component of the run's own folder: no way out of it. Control characters are refused:
   // the operating system reads a name up to its first NUL ("a.pvd\0.txt" would open "a.pvd").
   if (name.empty() || name.size() > kMaxArtifactNameBytes || name.find('/') != std::string::npos ||
       name.find('\\') != std::string::npos || name.find("..") != std::string::npos || has_control_characters(name))
-    return ApiError::invalid_argument("bad artifact name",
+    return api::invalid_argument("bad artifact name",
                                       {{"name", "must be a file name from ListRunArtifacts (at most 255 bytes; no '/', '..' or control characters)"}});
-  if (dir.empty()) return ApiError::not_found("artifact " + name);
+  if (dir.empty()) return api::run_not_found("artifact " + name);
   const fs::path path = fs::path(dir) / name;
   std::error_code ec;
-  if (!fs::exists(path, ec)) return ApiError::not_found("artifact " + name);
+  if (!fs::exists(path, ec)) return api::run_not_found("artifact " + name);
   if (!fs::is_regular_file(path, ec))
-    return ApiError::invalid_argument("not a file", {{"name", "must name a file, not a folder"}});
+    return api::invalid_argument("not a file", {{"name", "must name a file, not a folder"}});
   const auto size = static_cast<int64_t>(fs::file_size(path, ec));
   if (size > max_bytes)
-    return ApiError::resource_exhausted("max_artifact_bytes", "artifact " + name + " holds " + std::to_string(size) +
-                                                                   " bytes, over the limit of " + std::to_string(max_bytes), 413);
+    return api::limit_exceeded("max_artifact_bytes", "artifact " + name + " holds " + std::to_string(size) +
+                                                                   " bytes, over the limit of " + std::to_string(max_bytes), Status::Exhaustion::kTooLarge);
   std::ifstream in(path, std::ios::binary);
-  if (!in) return ApiError::internal("cannot read artifact " + name);
+  if (!in) return api::internal("cannot read artifact " + name);
   fsdyn::v1::RunArtifact out;
   out.set_name(name);
   out.mutable_content()->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());

@@ -8,7 +8,8 @@
 #include <string>
 
 #include "fsdyn/v1/runs.pb.h"
-#include "server/api_error.h"
+#include "base/status_or.h"
+#include "server/api_status.h"
 
 namespace fsdyn::server {
 
@@ -18,7 +19,7 @@ fsdyn::v1::ListRunArtifactsResponse list_artifact_files(const std::string& dir);
 
 // One file's bytes. INVALID_ARGUMENT (field `name`) for an empty name, one with '/' or "..", or a name that is
 // not a regular file's; NOT_FOUND when absent; RESOURCE_EXHAUSTED (413) above `max_bytes`.
-ApiResult<fsdyn::v1::RunArtifact> read_artifact_file(const std::string& dir, const std::string& name,
+StatusOr<fsdyn::v1::RunArtifact> read_artifact_file(const std::string& dir, const std::string& name,
                                                      int64_t max_bytes);
 
 // Removes the folder and what is in it; an absent folder is fine. Returns false when something stayed.

@@ -1,6 +1,5 @@
 #include "server/run_context.h"
 
-#include <stdexcept>
 
 #include "server/log.h"
 #include "server/run_convert.h"
@@ -18,20 +17,31 @@ RunContext::RunContext(storage::Store& store, std::string run_id, std::shared_pt
 
 RunContext::~RunContext() = default;
 
+void RunContext::fail(Status status) {
+  if (failure_.ok()) failure_ = std::move(status);
+  stop_->raise(StopReason::kStorage);
+}
+
+Status RunContext::status() const {
+  if (!failure_.ok()) return failure_;
+  return writer_ ? writer_->status() : Status::Ok();
+}
+
 void RunContext::declare_channels(std::vector<ChannelInfo> channels) {
-  if (writer_) throw std::logic_error("declare_channels called twice");
+  if (writer_) return fail(Status::Internal("declare_channels called twice"));
   std::vector<storage::ChannelRecord> records;
   records.reserve(channels.size());
   for (auto& c : channels) records.push_back({c.name, c.unit, c.description, 0});
   channel_count_ = records.size();
   storage::Status st;
   writer_ = store_.begin_results(run_id_, records, &st);
-  if (!writer_) throw std::runtime_error("store refused to start results of run " + run_id_ + ": " + st.message);
+  if (!writer_) fail(Status(st.code, "store refused to start results of run " + run_id_ + ": " + st.message));
 }
 
 void RunContext::record(double t, std::span<const double> values) {
-  if (!writer_) throw std::logic_error("record before declare_channels");
-  if (values.size() != channel_count_) throw std::logic_error("record: value count does not match the channels");
+  if (!failure_.ok()) return;  // the run is stopping; nothing more is stored
+  if (!writer_) return fail(Status::Internal("record before declare_channels"));
+  if (values.size() != channel_count_) return fail(Status::Internal("record: value count does not match the channels"));
   writer_->append_row(t, values.data(), static_cast<int>(values.size()));
 }
 
@@ -56,7 +66,7 @@ void RunContext::add_summary(const std::string& key, double number, const std::s
 
 bool RunContext::stop_requested() const {
   if (stop_->reason() != StopReason::kNone) return true;
-  if (writer_ && !writer_->status().ok()) {
+  if (!failure_.ok() || (writer_ && !writer_->status().ok())) {
     stop_->raise(StopReason::kStorage);
     return true;
   }

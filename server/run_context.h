@@ -53,8 +53,11 @@ class RunContext final : public SolverContext {
   void add_summary(const std::string& key, double number, const std::string& unit);
   int64_t samples_written() const { return writer_ ? writer_->samples_written() : 0; }
   bool channels_declared() const { return writer_ != nullptr; }
-  // Ok, or the first failed write of this run's samples.
-  storage::Status storage_status() const { return writer_ ? writer_->status() : storage::Status::Ok(); }
+  // Ok, or why this run's results are incomplete: the store refused to start them, the solver misused the
+  // context (Internal: channels declared twice, a sample before the channels or of the wrong width), or
+  // the first failed write of its samples. Any of these also raises the stop (StopReason::kStorage), so the
+  // solver ends at its next step instead of computing what cannot be stored.
+  Status status() const;
 
  private:
   storage::Store& store_;
@@ -64,8 +67,12 @@ class RunContext final : public SolverContext {
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point last_progress_{};
   std::string artifact_dir_;
+  // Records the first failure and stops the run.
+  void fail(Status status);
+
   std::unique_ptr<storage::RunWriter> writer_;
   std::size_t channel_count_ = 0;
+  Status failure_;  // the first refusal or misuse (see status())
   google::protobuf::RepeatedPtrField<fsdyn::v1::SummaryEntry> summary_;
 };
 

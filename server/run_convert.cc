@@ -19,16 +19,6 @@ google::protobuf::Timestamp to_timestamp(storage::Micros us) {
   return ts;
 }
 
-storage::Micros from_timestamp(const google::protobuf::Timestamp& ts) {
-  return ts.seconds() * 1000000 + ts.nanos() / 1000;
-}
-
-std::string encode_summary(const google::protobuf::RepeatedPtrField<fsdyn::v1::SummaryEntry>& entries) {
-  fsdyn::v1::Run holder;
-  *holder.mutable_summary() = entries;
-  return holder.SerializeAsString();
-}
-
 fsdyn::v1::Run to_api_run(const storage::RunRecord& r, const std::vector<storage::ChannelRecord>& channels) {
   fsdyn::v1::Run run;
   run.set_id(r.id);

@@ -94,7 +94,9 @@ bool parse_rfc3339(const std::string& text, storage::Micros* out) {
   return true;
 }
 
-std::string parse_run_filter(const std::string& filter, storage::RunQuery* q) {
+namespace {
+// The problem of a filter, or "" when it parses.
+std::string filter_problem(const std::string& filter, storage::RunQuery* q) {
   std::vector<Token> tokens;
   std::string error;
   if (!tokenize(filter, &tokens, &error)) return error;
@@ -145,7 +147,7 @@ std::string parse_run_filter(const std::string& filter, storage::RunQuery* q) {
   return "";
 }
 
-std::string parse_run_order(const std::string& order_by, storage::RunQuery* q) {
+std::string order_problem(const std::string& order_by, storage::RunQuery* q) {
   std::string s;
   for (char c : order_by) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
@@ -155,6 +157,20 @@ std::string parse_run_order(const std::string& order_by, storage::RunQuery* q) {
   else if (s == "priority desc") q->order = storage::RunQuery::Order::kPriorityDesc;
   else return "unsupported order_by '" + order_by + "' (create_time desc, create_time, priority desc)";
   return "";
+}
+
+}  // namespace
+
+Status parse_run_filter(const std::string& filter, storage::RunQuery* query) {
+  const std::string problem = filter_problem(filter, query);
+  if (problem.empty()) return Status::Ok();
+  return Status::InvalidArgument("filter: " + problem, {{"filter", problem}}).with_reason("INVALID_ARGUMENT");
+}
+
+Status parse_run_order(const std::string& order_by, storage::RunQuery* query) {
+  const std::string problem = order_problem(order_by, query);
+  if (problem.empty()) return Status::Ok();
+  return Status::InvalidArgument("order_by: " + problem, {{"order_by", problem}}).with_reason("INVALID_ARGUMENT");
 }
 
 }  // namespace fsdyn::server

@@ -18,9 +18,10 @@
 
 namespace fsdyn::server {
 
-// Parses `filter` and `order_by` into `query`. Returns an empty string on success, else the error message.
-std::string parse_run_filter(const std::string& filter, storage::RunQuery* query);
-std::string parse_run_order(const std::string& order_by, storage::RunQuery* query);
+// Parse `filter` and `order_by` into `query`: Ok, or INVALID_ARGUMENT with the problem as the violation of
+// the field `filter` (`order_by`) and the message "filter: <problem>".
+Status parse_run_filter(const std::string& filter, storage::RunQuery* query);
+Status parse_run_order(const std::string& order_by, storage::RunQuery* query);
 
 // RFC 3339 UTC timestamp to microseconds since the epoch; false if malformed.
 bool parse_rfc3339(const std::string& text, storage::Micros* out);

@@ -73,29 +73,26 @@ std::vector<FieldViolation> channel_indexes(const std::vector<storage::ChannelRe
 
 // The API error of a failed Store::get_run: NOT_FOUND only when the run is absent; a storage fault stays a
 // fault (INTERNAL, UNAVAILABLE, DATA_LOSS), never "not found" (issue 14 part 4).
-ApiError run_lookup_error(const storage::Status& st, const std::string& id) {
+Status run_lookup_error(const storage::Status& st, const std::string& id) {
   switch (st.code) {
-    case storage::Status::Code::kNotFound: return ApiError::not_found(id);
-    case storage::Status::Code::kUnavailable: {
-      ApiError e = ApiError::internal("the run store is unavailable reading run " + id + ": " + st.message);
-      e.code = grpc::StatusCode::UNAVAILABLE;
-      return e;
-    }
-    case storage::Status::Code::kDataLoss: return ApiError::data_loss("run " + id + ": " + st.message);
-    default: return ApiError::internal("could not read run " + id + ": " + st.message);
+    case storage::Status::Code::kNotFound: return api::run_not_found(id);
+    case storage::Status::Code::kUnavailable:
+      return Status::Unavailable("the run store is unavailable reading run " + id + ": " + st.message).with_reason("INTERNAL");
+    case storage::Status::Code::kDataLoss: return api::data_loss("run " + id + ": " + st.message);
+    default: return api::internal("could not read run " + id + ": " + st.message);
   }
 }
 
 // An id is a run id or "runs/ID", bounded, without control characters.
-std::optional<ApiError> check_id(const std::string& id) {
-  if (id.empty()) return ApiError::invalid_argument("id: must be set", {{"id", "must be set"}});
+std::optional<Status> check_id(const std::string& id) {
+  if (id.empty()) return api::invalid_argument("id: must be set", {{"id", "must be set"}});
   if (id.size() > kMaxIdBytes || has_control_characters(id))
-    return ApiError::invalid_argument("id: not a run id", {{"id", "must be at most " + std::to_string(kMaxIdBytes) +
+    return api::invalid_argument("id: not a run id", {{"id", "must be at most " + std::to_string(kMaxIdBytes) +
                                                                       " printable characters"}});
   return std::nullopt;
 }
 
-ApiResult<fsdyn::v1::Run> load_run(storage::Store& store, const std::string& name) {
+StatusOr<fsdyn::v1::Run> load_run(storage::Store& store, const std::string& name) {
   const std::string id = run_id_of(name);
   if (auto bad = check_id(id)) return *bad;
   auto rec = store.get_run(id);
@@ -156,7 +153,7 @@ class RunService::ClientStreamLease final : public StreamLease {
   const std::string client_;
 };
 
-ApiResult<std::shared_ptr<StreamLease>> RunService::acquire_stream_lease() {
+StatusOr<std::shared_ptr<StreamLease>> RunService::acquire_stream_lease() {
   const Caller* caller = current_caller();
   const std::string client = caller ? caller->client : std::string(kLocalUser);
   std::lock_guard lock(streams_mu_);
@@ -164,11 +161,10 @@ ApiResult<std::shared_ptr<StreamLease>> RunService::acquire_stream_lease() {
   if (limits_.max_streams_per_client > 0 && open >= limits_.max_streams_per_client) {
     if (open == 0) streams_.erase(client);
     ++counters_.limit_refusals;
-    return ApiError::resource_exhausted("max_streams_per_client",
+    return api::limit_exceeded("max_streams_per_client",
                                         "client " + client + " already has " + std::to_string(open) +
                                             " result streams open, the limit of max_streams_per_client = " +
-                                            std::to_string(limits_.max_streams_per_client) + "; close one first",
-                                        429);
+                                            std::to_string(limits_.max_streams_per_client) + "; close one first", Status::Exhaustion::kTooMany);
   }
   ++open;
   return std::shared_ptr<StreamLease>(std::make_shared<ClientStreamLease>(*this, client));
@@ -181,7 +177,7 @@ int64_t RunService::open_streams() const {
   return n;
 }
 
-std::optional<ApiError> RunService::validate_spec(const fsdyn::v1::RunSpec& spec, std::vector<FieldViolation>* violations,
+std::optional<Status> RunService::validate_spec(const fsdyn::v1::RunSpec& spec, std::vector<FieldViolation>* violations,
                                                   const fsdyn::v1::CreateRunRequest& request) {
   FieldViolations out;
   if (spec.kind_case() == fsdyn::v1::RunSpec::KIND_NOT_SET) {
@@ -229,16 +225,16 @@ std::optional<ApiError> RunService::validate_spec(const fsdyn::v1::RunSpec& spec
   auto over = [](double v, double limit) { return limit > 0 && v > limit; };
   auto fmt = [](double v) { return FieldViolations::format(v); };
   if (over(est.cells, limits_.max_cells))
-    return ApiError::resource_exhausted("max_cells", "run needs " + fmt(est.cells) + " cells, over the limit of " + fmt(limits_.max_cells), 413);
+    return api::limit_exceeded("max_cells", "run needs " + fmt(est.cells) + " cells, over the limit of " + fmt(limits_.max_cells), Status::Exhaustion::kTooLarge);
   if (over(est.steps, limits_.max_steps))
-    return ApiError::resource_exhausted("max_steps", "run needs " + fmt(est.steps) + " steps, over the limit of " + fmt(limits_.max_steps), 413);
+    return api::limit_exceeded("max_steps", "run needs " + fmt(est.steps) + " steps, over the limit of " + fmt(limits_.max_steps), Status::Exhaustion::kTooLarge);
   if (over(est.samples, limits_.max_samples))
-    return ApiError::resource_exhausted("max_samples", "run would record " + fmt(est.samples) + " samples, over the limit of " + fmt(limits_.max_samples), 413);
+    return api::limit_exceeded("max_samples", "run would record " + fmt(est.samples) + " samples, over the limit of " + fmt(limits_.max_samples), Status::Exhaustion::kTooLarge);
   if (over(est.memory_bytes, limits_.max_memory_bytes))
-    return ApiError::resource_exhausted("max_memory_bytes", "run needs an estimated " + fmt(est.memory_bytes) + " bytes of memory, over the limit of " + fmt(limits_.max_memory_bytes), 413);
+    return api::limit_exceeded("max_memory_bytes", "run needs an estimated " + fmt(est.memory_bytes) + " bytes of memory, over the limit of " + fmt(limits_.max_memory_bytes), Status::Exhaustion::kTooLarge);
   const int64_t wall_ms = request.max_wall_time().seconds() * 1000 + request.max_wall_time().nanos() / 1000000;
   if (wall_ms > limits_.max_wall_time.count())
-    return ApiError::resource_exhausted("max_wall_time", "max_wall_time of " + std::to_string(wall_ms / 1000) + " s is over the server's limit of " + std::to_string(limits_.max_wall_time.count() / 1000) + " s", 413);
+    return api::limit_exceeded("max_wall_time", "max_wall_time of " + std::to_string(wall_ms / 1000) + " s is over the server's limit of " + std::to_string(limits_.max_wall_time.count() / 1000) + " s", Status::Exhaustion::kTooLarge);
   return std::nullopt;
 }
 
@@ -254,22 +250,22 @@ void RunService::prune_request_ids_if_due() {
   (void)scoped_.base().prune_request_ids(now - retention_us);
 }
 
-ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunRequest& request) {
+StatusOr<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunRequest& request) {
   prune_request_ids_if_due();
-  if (draining_) return ApiError::unavailable("server is shutting down; retry on another instance or later");
+  if (draining_) return api::draining("server is shutting down; retry on another instance or later");
   const Caller* caller = current_caller();
-  if (caller == nullptr && require_caller_) return ApiError::unauthenticated();
+  if (caller == nullptr && require_caller_) return api::unauthenticated();
   const std::string owner = caller ? caller->user : std::string(kLocalUser);
   fsdyn::v1::RunSpec spec = request.spec();
   if (request.example().size() > kMaxExampleNameBytes)
-    return ApiError::invalid_argument("example: name too long", {{"example", "must be at most " + std::to_string(kMaxExampleNameBytes) + " bytes"}});
+    return api::invalid_argument("example: name too long", {{"example", "must be at most " + std::to_string(kMaxExampleNameBytes) + " bytes"}});
   if (!request.example().empty()) {
-    if (request.has_spec()) return ApiError::invalid_argument("set spec or example, not both", {{"example", "must be empty when spec is set"}});
+    if (request.has_spec()) return api::invalid_argument("set spec or example, not both", {{"example", "must be empty when spec is set"}});
     const auto& all = examples::embedded_examples();
     auto it = std::find_if(all.begin(), all.end(), [&](const auto& e) { return e.name == request.example(); });
-    if (it == all.end()) return ApiError::invalid_argument("unknown example", {{"example", "no built-in example named '" + request.example() + "' (see ListExamples)"}});
+    if (it == all.end()) return api::invalid_argument("unknown example", {{"example", "no built-in example named '" + request.example() + "' (see ListExamples)"}});
     auto st = google::protobuf::util::JsonStringToMessage(std::string(it->json), &spec);
-    if (!st.ok()) return ApiError::internal("built-in example " + request.example() + " does not parse: " + std::string(st.message()));
+    if (!st.ok()) return api::internal("built-in example " + request.example() + " does not parse: " + std::string(st.message()));
   }
   std::vector<FieldViolation> violations;
   if (auto err = validate_spec(spec, &violations, request)) {
@@ -281,7 +277,7 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
     std::string msg = "the run spec has " + std::to_string(violations.size()) + " problem" + (violations.size() > 1 ? "s" : "") + ": ";
     for (size_t i = 0; i < violations.size() && i < 3; ++i) msg += (i ? "; " : "") + violations[i].field + ": " + violations[i].description;
     if (violations.size() > 3) msg += "; ...";
-    ApiError e = ApiError::invalid_argument(msg, violations);
+    Status e = api::invalid_argument(msg, violations);
     e.reason = "INVALID_SPEC";
     return e;
   }
@@ -311,7 +307,7 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
   const bool retry = !rec.request_id.empty() && scoped_.base().list_runs(same_request).total > 0;
   if (!retry && store_.queued_count() >= limits_.max_queued) {
     ++counters_.limit_refusals;
-    return ApiError::resource_exhausted("max_queued", "the queue holds " + std::to_string(limits_.max_queued) + " runs, its limit; retry later", 429);
+    return api::limit_exceeded("max_queued", "the queue holds " + std::to_string(limits_.max_queued) + " runs, its limit; retry later", Status::Exhaustion::kTooMany);
   }
   if (!retry && limits_.max_queued_per_user > 0) {
     storage::RunQuery mine;
@@ -321,31 +317,24 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
     const int64_t queued = scoped_.base().list_runs(mine).total;
     if (queued >= limits_.max_queued_per_user) {
       ++counters_.limit_refusals;
-      return ApiError::resource_exhausted("max_queued_per_user",
+      return api::limit_exceeded("max_queued_per_user",
                                           "user " + owner + " has " + std::to_string(queued) +
                                               " queued runs, the limit of max_queued_per_user = " +
-                                              std::to_string(limits_.max_queued_per_user) + "; retry when some have started",
-                                          429);
+                                              std::to_string(limits_.max_queued_per_user) + "; retry when some have started", Status::Exhaustion::kTooMany);
     }
   }
   std::optional<storage::RunRecord> existing;
   auto st = store_.insert_run(rec, &existing);
   if (st.code == storage::Status::Code::kResourceExhausted)
-    return ApiError::resource_exhausted("db_max_bytes", "the database is full (its disk, or --db-max-bytes): " + st.message, 507);
-  if (st.code == storage::Status::Code::kAlreadyExists) {
-    ApiError e;
-    e.code = grpc::StatusCode::ALREADY_EXISTS;
-    e.message = st.message;
-    e.reason = "REQUEST_ID_IN_USE";
-    return e;
-  }
-  if (!st.ok()) return ApiError::internal("could not store the run: " + st.message);
+    return api::limit_exceeded("db_max_bytes", "the database is full (its disk, or --db-max-bytes): " + st.message, Status::Exhaustion::kStorageFull);
+  if (st.code == storage::Status::Code::kAlreadyExists) return Status::AlreadyExists(st.message).with_reason("REQUEST_ID_IN_USE");
+  if (!st.ok()) return api::internal("could not store the run: " + st.message);
   if (existing) {
     // A retry is the same request again; the same request_id with another payload is a client bug that
     // would otherwise silently get the old run (runs stored before hashes were kept have none: taken as same).
     if (!existing->request_hash.empty() && existing->request_hash != rec.request_hash) {
       ++counters_.runs_rejected;
-      ApiError e = ApiError::invalid_argument(
+      Status e = api::invalid_argument(
           "request_id '" + rec.request_id + "' was used for another request (run " + existing->id +
               "); a retry must send the same spec, title, labels, priority and max_wall_time, a new request a new request_id",
           {{"request_id", "already used by run " + existing->id + " with a different request"}});
@@ -360,24 +349,24 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
   return to_api_run(rec, {});
 }
 
-ApiResult<fsdyn::v1::Run> RunService::get_run(const fsdyn::v1::GetRunRequest& request) { return load_run(store_, request.id()); }
+StatusOr<fsdyn::v1::Run> RunService::get_run(const fsdyn::v1::GetRunRequest& request) { return load_run(store_, request.id()); }
 
-ApiResult<fsdyn::v1::ListRunsResponse> RunService::list_runs(const fsdyn::v1::ListRunsRequest& request) {
-  if (request.page_size() < 0) return ApiError::invalid_argument("page_size must be >= 0", {{"page_size", "must be >= 0"}});
+StatusOr<fsdyn::v1::ListRunsResponse> RunService::list_runs(const fsdyn::v1::ListRunsRequest& request) {
+  if (request.page_size() < 0) return api::invalid_argument("page_size must be >= 0", {{"page_size", "must be >= 0"}});
   FieldViolations too_long;
   check_length("filter", request.filter(), kMaxFilterBytes, too_long);
   check_length("order_by", request.order_by(), kMaxOrderByBytes, too_long);
   check_length("page_token", request.page_token(), kMaxPageTokenBytes, too_long);
-  if (!too_long.empty()) return ApiError::invalid_argument("ListRuns parameters too long", too_long.list());
+  if (!too_long.empty()) return api::invalid_argument("ListRuns parameters too long", too_long.list());
   storage::RunQuery q;
   q.limit = request.page_size() == 0 ? kDefaultPageSize : std::min(request.page_size(), kMaxPageSize);
-  if (auto e = parse_run_filter(request.filter(), &q); !e.empty()) return ApiError::invalid_argument("filter: " + e, {{"filter", e}});
-  if (auto e = parse_run_order(request.order_by(), &q); !e.empty()) return ApiError::invalid_argument("order_by: " + e, {{"order_by", e}});
+  if (Status e = parse_run_filter(request.filter(), &q); !e.ok()) return e;
+  if (Status e = parse_run_order(request.order_by(), &q); !e.ok()) return e;
   const std::string query_key = request.filter() + "|" + request.order_by();
   if (!request.page_token().empty()) {
     storage::RunCursor after;
     if (!decode_page_token(request.page_token(), query_key, &after))
-      return ApiError::invalid_argument("page_token is invalid or was made for another filter/order_by",
+      return api::invalid_argument("page_token is invalid or was made for another filter/order_by",
                                         {{"page_token", "invalid, or the filter or order_by changed"}});
     q.after = std::move(after);
   }
@@ -405,30 +394,30 @@ ApiResult<fsdyn::v1::ListRunsResponse> RunService::list_runs(const fsdyn::v1::Li
   return resp;
 }
 
-ApiResult<fsdyn::v1::Run> RunService::cancel_run(const fsdyn::v1::CancelRunRequest& request) {
+StatusOr<fsdyn::v1::Run> RunService::cancel_run(const fsdyn::v1::CancelRunRequest& request) {
   const std::string id = run_id_of(request.id());
   storage::RunRecord after;
   auto st = store_.request_cancel(id, &after);
-  if (st.code == storage::Status::Code::kNotFound) return ApiError::not_found(id);
+  if (st.code == storage::Status::Code::kNotFound) return api::run_not_found(id);
   if (st.code == storage::Status::Code::kFailedPrecondition)
-    return ApiError::failed_precondition("run " + id + " has already ended (" + st.message + "); only QUEUED or RUNNING runs can be cancelled", "RUN_ALREADY_ENDED");
-  if (!st.ok()) return ApiError::internal(st.message);
+    return api::failed_precondition("run " + id + " has already ended (" + st.message + "); only QUEUED or RUNNING runs can be cancelled", "RUN_ALREADY_ENDED");
+  if (!st.ok()) return api::internal(st.message);
   executor_.cancel(id);
   return load_run(store_, id);
 }
 
-ApiResult<fsdyn::v1::DeleteRunResponse> RunService::delete_run(const fsdyn::v1::DeleteRunRequest& request) {
+StatusOr<fsdyn::v1::DeleteRunResponse> RunService::delete_run(const fsdyn::v1::DeleteRunRequest& request) {
   const std::string id = run_id_of(request.id());
   auto st = store_.delete_run(id);
-  if (st.code == storage::Status::Code::kNotFound) return ApiError::not_found(id);
+  if (st.code == storage::Status::Code::kNotFound) return api::run_not_found(id);
   if (st.code == storage::Status::Code::kFailedPrecondition)
-    return ApiError::failed_precondition("run " + id + " is running; cancel it first", "RUN_IS_RUNNING");
-  if (!st.ok()) return ApiError::internal(st.message);
+    return api::failed_precondition("run " + id + " is running; cancel it first", "RUN_IS_RUNNING");
+  if (!st.ok()) return api::internal(st.message);
   remove_artifact_files(executor_.artifact_dir(id));  // best effort: the run's record is gone either way
   return fsdyn::v1::DeleteRunResponse{};
 }
 
-ApiResult<fsdyn::v1::ListRunArtifactsResponse> RunService::list_run_artifacts(
+StatusOr<fsdyn::v1::ListRunArtifactsResponse> RunService::list_run_artifacts(
     const fsdyn::v1::ListRunArtifactsRequest& request) {
   const std::string id = run_id_of(request.id());
   if (auto bad = check_id(id)) return *bad;
@@ -436,17 +425,17 @@ ApiResult<fsdyn::v1::ListRunArtifactsResponse> RunService::list_run_artifacts(
   return list_artifact_files(executor_.artifact_dir(id));
 }
 
-ApiResult<fsdyn::v1::RunArtifact> RunService::read_run_artifact(const fsdyn::v1::ReadRunArtifactRequest& request) {
+StatusOr<fsdyn::v1::RunArtifact> RunService::read_run_artifact(const fsdyn::v1::ReadRunArtifactRequest& request) {
   const std::string id = run_id_of(request.id());
   if (auto bad = check_id(id)) return *bad;
   if (auto rec = store_.get_run(id); !rec) return run_lookup_error(rec.status(), id);
   return read_artifact_file(executor_.artifact_dir(id), request.name(), limits_.max_artifact_bytes);
 }
 
-ApiResult<fsdyn::v1::Run> RunService::wait_run(const fsdyn::v1::WaitRunRequest& request, std::chrono::steady_clock::time_point deadline) {
+StatusOr<fsdyn::v1::Run> RunService::wait_run(const fsdyn::v1::WaitRunRequest& request, std::chrono::steady_clock::time_point deadline) {
   const std::string id = run_id_of(request.id());
   auto timeout = std::chrono::seconds(request.timeout().seconds()) + std::chrono::nanoseconds(request.timeout().nanos());
-  if (timeout < std::chrono::nanoseconds(0)) return ApiError::invalid_argument("timeout must be >= 0", {{"timeout", "must be >= 0"}});
+  if (timeout < std::chrono::nanoseconds(0)) return api::invalid_argument("timeout must be >= 0", {{"timeout", "must be >= 0"}});
   if (timeout > std::chrono::minutes(10)) timeout = std::chrono::minutes(10);
   const auto until = std::min(deadline, std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(timeout));
   while (true) {
@@ -458,30 +447,30 @@ ApiResult<fsdyn::v1::Run> RunService::wait_run(const fsdyn::v1::WaitRunRequest& 
   }
 }
 
-std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunResultsRequest& request,
+std::optional<Status> RunService::stream_results(const fsdyn::v1::StreamRunResultsRequest& request,
                                                    const std::function<bool(const fsdyn::v1::ResultChunk&)>& emit,
                                                    const std::function<bool()>& cancelled,
                                                    std::shared_ptr<StreamLease> lease) {
   const std::string id = run_id_of(request.id());
   if (auto bad = check_id(id)) return *bad;
-  if (auto bad = check_channel_names(request.channels()); !bad.empty()) return ApiError::invalid_argument("bad channel names", bad);
+  if (auto bad = check_channel_names(request.channels()); !bad.empty()) return api::invalid_argument("bad channel names", bad);
   auto rec = store_.get_run(id);
   if (!rec) return run_lookup_error(rec.status(), id);
   if (!lease) {
     auto taken = acquire_stream_lease();
-    if (!taken.ok()) return taken.error();
+    if (!taken.ok()) return taken.status();
     lease = std::move(taken.value());
   }
-  if (request.after_seq() < 0) return ApiError::invalid_argument("after_seq must be >= 0", {{"after_seq", "must be >= 0"}});
+  if (request.after_seq() < 0) return api::invalid_argument("after_seq must be >= 0", {{"after_seq", "must be >= 0"}});
   int64_t seq = request.after_seq();
   std::vector<storage::ChannelRecord> channels;
   std::vector<int> filter;
   bool filter_resolved = request.channels().empty();
-  auto resolve = [&]() -> std::optional<ApiError> {
+  auto resolve = [&]() -> std::optional<Status> {
     channels = store_.channels(id);
     if (filter_resolved || channels.empty()) return std::nullopt;
     auto bad = channel_indexes(channels, request.channels(), &filter);
-    if (!bad.empty()) return ApiError::invalid_argument("unknown channel", bad);
+    if (!bad.empty()) return api::invalid_argument("unknown channel", bad);
     filter_resolved = true;
     return std::nullopt;
   };
@@ -560,16 +549,16 @@ std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunRes
   return std::nullopt;
 }
 
-ApiResult<fsdyn::v1::TimeHistory> RunService::read_time_history(const fsdyn::v1::ReadTimeHistoryRequest& request) {
+StatusOr<fsdyn::v1::TimeHistory> RunService::read_time_history(const fsdyn::v1::ReadTimeHistoryRequest& request) {
   const std::string id = run_id_of(request.id());
   if (auto bad = check_id(id)) return *bad;
-  if (auto bad = check_channel_names(request.channels()); !bad.empty()) return ApiError::invalid_argument("bad channel names", bad);
+  if (auto bad = check_channel_names(request.channels()); !bad.empty()) return api::invalid_argument("bad channel names", bad);
   auto rec = store_.get_run(id);
   if (!rec) return run_lookup_error(rec.status(), id);
-  if (request.max_points() < 0) return ApiError::invalid_argument("max_points must be >= 0", {{"max_points", "must be >= 0"}});
+  if (request.max_points() < 0) return api::invalid_argument("max_points must be >= 0", {{"max_points", "must be >= 0"}});
   const double t0 = request.has_t0() ? request.t0() : -std::numeric_limits<double>::infinity();
   const double t1 = request.has_t1() ? request.t1() : std::numeric_limits<double>::infinity();
-  if (t0 > t1) return ApiError::invalid_argument("t0 must be <= t1", {{"t0", "must be <= t1"}});
+  if (t0 > t1) return api::invalid_argument("t0 must be <= t1", {{"t0", "must be <= t1"}});
   const auto channels = store_.channels(id);
   std::vector<int> wanted;
   std::vector<FieldViolation> bad;
@@ -578,14 +567,14 @@ ApiResult<fsdyn::v1::TimeHistory> RunService::read_time_history(const fsdyn::v1:
   } else {
     bad = channel_indexes(channels, request.channels(), &wanted);
   }
-  if (!bad.empty()) return ApiError::invalid_argument("unknown channel", bad);
+  if (!bad.empty()) return api::invalid_argument("unknown channel", bad);
   fsdyn::v1::TimeHistory out;
   out.set_run_id(id);
   int64_t total = 0;
   for (int idx : wanted) {
     std::vector<double> t, v;
     auto st = store_.read_series(id, idx, t0, t1, &t, &v);
-    if (!st.ok()) return st.code == storage::Status::Code::kDataLoss ? ApiError::data_loss(st.message) : ApiError::internal(st.message);
+    if (!st.ok()) return st.code == storage::Status::Code::kDataLoss ? api::data_loss(st.message) : api::internal(st.message);
     auto* s = out.add_series();
     s->set_channel(channels[idx].name);
     s->set_unit(channels[idx].unit);
@@ -593,14 +582,14 @@ ApiResult<fsdyn::v1::TimeHistory> RunService::read_time_history(const fsdyn::v1:
     if (request.max_points() > 0) s->set_decimated(decimate_min_max(&t, &v, static_cast<size_t>(request.max_points())));
     total += static_cast<int64_t>(t.size());
     if (total > limits_.max_history_points)
-      return ApiError::resource_exhausted("max_history_points", "response would hold more than " + std::to_string(limits_.max_history_points) + " samples; narrow the time range, pick channels, or set max_points", 413);
+      return api::limit_exceeded("max_history_points", "response would hold more than " + std::to_string(limits_.max_history_points) + " samples; narrow the time range, pick channels, or set max_points", Status::Exhaustion::kTooLarge);
     s->mutable_t()->Assign(t.begin(), t.end());
     s->mutable_values()->Assign(v.begin(), v.end());
   }
   return out;
 }
 
-ApiResult<fsdyn::v1::ListExamplesResponse> RunService::list_examples(const fsdyn::v1::ListExamplesRequest&) {
+StatusOr<fsdyn::v1::ListExamplesResponse> RunService::list_examples(const fsdyn::v1::ListExamplesRequest&) {
   fsdyn::v1::ListExamplesResponse resp;
   for (const auto& e : examples::embedded_examples()) {
     fsdyn::v1::RunSpec spec;
@@ -614,22 +603,18 @@ ApiResult<fsdyn::v1::ListExamplesResponse> RunService::list_examples(const fsdyn
   return resp;
 }
 
-ApiResult<fsdyn::v1::RigStabilityReport> RunService::analyze_rig_stability(const fsdyn::v1::AnalyzeRigStabilityRequest& request) {
+StatusOr<fsdyn::v1::RigStabilityReport> RunService::analyze_rig_stability(const fsdyn::v1::AnalyzeRigStabilityRequest& request) {
 #ifdef FSDYN_HAVE_RIG
   FieldViolations pre("rig");
   check_all_numbers_finite(request.rig(), pre);
-  if (!pre.empty()) return ApiError::invalid_argument("the rig spec has non-finite numbers", pre.list());
+  if (!pre.empty()) return api::invalid_argument("the rig spec has non-finite numbers", pre.list());
   fsdyn::v1::RigStabilityReport report;
   FieldViolations v = jobs::analyze_rig_stability(request.rig(), &report);
-  if (!v.empty()) return ApiError::invalid_argument("the rig spec is invalid", v.list());
+  if (!v.empty()) return api::invalid_argument("the rig spec is invalid", v.list());
   return report;
 #else
   (void)request;
-  ApiError e;
-  e.code = grpc::StatusCode::UNIMPLEMENTED;
-  e.message = "this server was built without the rig solver";
-  e.reason = "KIND_NOT_BUILT";
-  return e;
+  return Status::Unimplemented("this server was built without the rig solver").with_reason("KIND_NOT_BUILT");
 #endif
 }
 

@@ -1,5 +1,5 @@
 // RunService is the Runs and Analysis API without a transport: every method takes and returns the API's
-// messages (runs.proto) or an ApiError. The gRPC service (grpc_service.h) and the HTTP/JSON gateway
+// messages (runs.proto) or an Status. The gRPC service (grpc_service.h) and the HTTP/JSON gateway
 // (http_gateway.h) are thin adapters over it, so both transports behave identically (STYLE.md section 4).
 //
 // Thread-safe: methods are called concurrently from transport threads.
@@ -14,7 +14,8 @@
 #include <string>
 
 #include "fsdyn/v1/runs.pb.h"
-#include "server/api_error.h"
+#include "base/status_or.h"
+#include "server/api_status.h"
 #include "server/executor.h"
 #include "server/owner_scoped_store.h"
 #include "storage/store.h"
@@ -53,13 +54,13 @@ class RunService {
   // then scoped to their owner (OwnerScopedStore). Without it a call with no caller acts as the local admin.
   RunService(storage::Store& store, LocalExecutor& executor, ServerLimits limits, bool require_caller = false);
 
-  ApiResult<fsdyn::v1::Run> create_run(const fsdyn::v1::CreateRunRequest& request);
-  ApiResult<fsdyn::v1::Run> get_run(const fsdyn::v1::GetRunRequest& request);
-  ApiResult<fsdyn::v1::ListRunsResponse> list_runs(const fsdyn::v1::ListRunsRequest& request);
-  ApiResult<fsdyn::v1::Run> cancel_run(const fsdyn::v1::CancelRunRequest& request);
-  ApiResult<fsdyn::v1::DeleteRunResponse> delete_run(const fsdyn::v1::DeleteRunRequest& request);
+  StatusOr<fsdyn::v1::Run> create_run(const fsdyn::v1::CreateRunRequest& request);
+  StatusOr<fsdyn::v1::Run> get_run(const fsdyn::v1::GetRunRequest& request);
+  StatusOr<fsdyn::v1::ListRunsResponse> list_runs(const fsdyn::v1::ListRunsRequest& request);
+  StatusOr<fsdyn::v1::Run> cancel_run(const fsdyn::v1::CancelRunRequest& request);
+  StatusOr<fsdyn::v1::DeleteRunResponse> delete_run(const fsdyn::v1::DeleteRunRequest& request);
   // Waits until the run is terminal, the request's timeout passes, or `deadline` (the call's) passes.
-  ApiResult<fsdyn::v1::Run> wait_run(const fsdyn::v1::WaitRunRequest& request,
+  StatusOr<fsdyn::v1::Run> wait_run(const fsdyn::v1::WaitRunRequest& request,
                                      std::chrono::steady_clock::time_point deadline);
   // Streams stored chunks after request.after_seq, then live ones, heartbeats at least every second while
   // the run is live, and a last message with the terminal run. emit returns false when the client is gone;
@@ -67,21 +68,21 @@ class RunService {
   // that ended it before it began (not found, bad channel).
   // The stream holds a slot of the caller's client (`lease`, or one taken here when null: RESOURCE_EXHAUSTED
   // max_streams_per_client when none is free).
-  std::optional<ApiError> stream_results(const fsdyn::v1::StreamRunResultsRequest& request,
+  std::optional<Status> stream_results(const fsdyn::v1::StreamRunResultsRequest& request,
                                          const std::function<bool(const fsdyn::v1::ResultChunk&)>& emit,
                                          const std::function<bool()>& cancelled,
                                          std::shared_ptr<StreamLease> lease = nullptr);
   // Takes a stream slot of the current caller's client, for a transport that must refuse before it starts
   // answering (HTTP sends its status line first).
-  ApiResult<std::shared_ptr<StreamLease>> acquire_stream_lease();
+  StatusOr<std::shared_ptr<StreamLease>> acquire_stream_lease();
   // Streams open now, over all clients (for /metrics and the leak tests).
   int64_t open_streams() const;
-  ApiResult<fsdyn::v1::TimeHistory> read_time_history(const fsdyn::v1::ReadTimeHistoryRequest& request);
+  StatusOr<fsdyn::v1::TimeHistory> read_time_history(const fsdyn::v1::ReadTimeHistoryRequest& request);
   // The run's field files (server/run_artifacts.h), after the same owner check as get_run.
-  ApiResult<fsdyn::v1::ListRunArtifactsResponse> list_run_artifacts(const fsdyn::v1::ListRunArtifactsRequest& request);
-  ApiResult<fsdyn::v1::RunArtifact> read_run_artifact(const fsdyn::v1::ReadRunArtifactRequest& request);
-  ApiResult<fsdyn::v1::ListExamplesResponse> list_examples(const fsdyn::v1::ListExamplesRequest& request);
-  ApiResult<fsdyn::v1::RigStabilityReport> analyze_rig_stability(const fsdyn::v1::AnalyzeRigStabilityRequest& request);
+  StatusOr<fsdyn::v1::ListRunArtifactsResponse> list_run_artifacts(const fsdyn::v1::ListRunArtifactsRequest& request);
+  StatusOr<fsdyn::v1::RunArtifact> read_run_artifact(const fsdyn::v1::ReadRunArtifactRequest& request);
+  StatusOr<fsdyn::v1::ListExamplesResponse> list_examples(const fsdyn::v1::ListExamplesRequest& request);
+  StatusOr<fsdyn::v1::RigStabilityReport> analyze_rig_stability(const fsdyn::v1::AnalyzeRigStabilityRequest& request);
 
   // While draining, CreateRun is refused (UNAVAILABLE) and streams end.
   void set_draining(bool draining) { draining_ = draining; }
@@ -99,7 +100,7 @@ class RunService {
   Counters& mutable_counters() { return counters_; }
 
  private:
-  std::optional<ApiError> validate_spec(const fsdyn::v1::RunSpec& spec, std::vector<FieldViolation>* violations,
+  std::optional<Status> validate_spec(const fsdyn::v1::RunSpec& spec, std::vector<FieldViolation>* violations,
                                         const fsdyn::v1::CreateRunRequest& request);
 
   // Forgets request ids older than limits_.request_id_retention, at most about once a minute (sooner for a

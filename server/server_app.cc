@@ -22,6 +22,12 @@ ServerApp::ServerApp(ServerConfig config) : config_(std::move(config)) {}
 ServerApp::~ServerApp() { shutdown(); }
 
 namespace {
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& l : lines) out += (out.empty() ? "" : "\n") + l;
+  return out;
+}
+
 std::string read_file(const std::string& path, bool* ok) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
@@ -31,7 +37,7 @@ std::string read_file(const std::string& path, bool* ok) {
 }
 }  // namespace
 
-bool ServerApp::start(std::string* error) {
+Status ServerApp::start() {
   auto tokens = std::make_shared<TokenTable>();
   tokens->add_admin_token(config_.token);
   if (!config_.token_file.empty()) {
@@ -39,22 +45,17 @@ bool ServerApp::start(std::string* error) {
     tokens->load_file(config_.token_file, &errors, &warnings);
     for (const auto& w : warnings) log_event(LogLevel::kWarn, "token_file_permissions", {{"warning", w}});
     if (!errors.empty()) {
-      *error = "";
-      for (const auto& e : errors) *error += (error->empty() ? "" : "\n") + e;
-      return false;
+      return Status::FailedPrecondition(join_lines(errors));
     }
   }
   if (!config_.cert_users.empty()) {
     if (config_.tls_client_ca.empty()) {
-      *error = "--cert-users needs --tls-client-ca (only a certificate that TLS verified may name a user)";
-      return false;
+      return Status::FailedPrecondition("--cert-users needs --tls-client-ca (only a certificate that TLS verified may name a user)");
     }
     CertUserTable users;
     std::vector<std::string> errors;
     if (!users.load_file(config_.cert_users, &errors)) {
-      *error = "";
-      for (const auto& e : errors) *error += (error->empty() ? "" : "\n") + e;
-      return false;
+      return Status::FailedPrecondition(join_lines(errors));
     }
     tokens->set_cert_users(std::move(users));
   }
@@ -63,12 +64,10 @@ bool ServerApp::start(std::string* error) {
   const bool auth = !tokens->empty();
   const bool tls = !config_.tls_cert.empty() || !config_.tls_key.empty();
   if (tls && (config_.tls_cert.empty() || config_.tls_key.empty())) {
-    *error = "TLS needs both --tls-cert and --tls-key";
-    return false;
+    return Status::FailedPrecondition("TLS needs both --tls-cert and --tls-key");
   }
   if (!config_.tls_client_ca.empty() && !tls) {
-    *error = "--tls-client-ca needs --tls-cert and --tls-key (client certificates are checked by TLS)";
-    return false;
+    return Status::FailedPrecondition("--tls-client-ca needs --tls-cert and --tls-key (client certificates are checked by TLS)");
   }
   if (auth && !tls && config_.host != "127.0.0.1" && config_.host != "localhost" && config_.host != "::1")
     log_event(LogLevel::kWarn, "tokens_in_clear",
@@ -82,9 +81,8 @@ bool ServerApp::start(std::string* error) {
     grpc::SslServerCredentialsOptions::PemKeyCertPair pair{read_file(config_.tls_key, &ok_key), read_file(config_.tls_cert, &ok_cert)};
     if (!config_.tls_client_ca.empty()) so.pem_root_certs = read_file(config_.tls_client_ca, &ok_ca);
     if (!ok_cert || !ok_key || !ok_ca || pair.cert_chain.empty() || pair.private_key.empty()) {
-      *error = "cannot read the TLS files (--tls-cert " + config_.tls_cert + ", --tls-key " + config_.tls_key +
-               (config_.tls_client_ca.empty() ? "" : ", --tls-client-ca " + config_.tls_client_ca) + ")";
-      return false;
+      return Status::FailedPrecondition("cannot read the TLS files (--tls-cert " + config_.tls_cert + ", --tls-key " + config_.tls_key +
+               (config_.tls_client_ca.empty() ? "" : ", --tls-client-ca " + config_.tls_client_ca) + ")");
     }
     so.pem_key_cert_pairs.push_back(std::move(pair));
     creds = grpc::SslServerCredentials(so);
@@ -94,24 +92,21 @@ bool ServerApp::start(std::string* error) {
   if (config_.db_path.empty()) {
     config_.db_path = storage::default_database_path(&st);
     if (!st.ok()) {
-      *error = st.message;
-      return false;
+      return st;
     }
   }
   // One server per database (server/database_lock.h): taken before the store is opened, since opening it
   // requeues the runs it finds RUNNING, and those would be a live server's.
   auto lock = DatabaseLock::acquire(config_.db_path);
   if (!lock) {
-    *error = lock.status().message;
-    return false;
+    return lock.status();
   }
   db_lock_ = std::move(*lock);
   storage::StoreOptions so;
   so.max_bytes = config_.db_max_bytes;
   store_ = storage::Store::open(config_.db_path, so, &st);
   if (!store_) {
-    *error = "cannot open database " + config_.db_path + ": " + st.message;
-    return false;
+    return Status(st.code, "cannot open database " + config_.db_path + ": " + st.message);
   }
   std::vector<std::string> cancelled_at_start;
   for (const auto& id : store_->requeue_interrupted_runs(&cancelled_at_start))
@@ -146,9 +141,8 @@ bool ServerApp::start(std::string* error) {
   for (auto& s : grpc_services_) builder.RegisterService(s.get());
   grpc_server_ = builder.BuildAndStart();
   if (!grpc_server_ || grpc_port_ <= 0) {
-    *error = "cannot listen for gRPC on " + config_.host + ":" + std::to_string(config_.grpc_port) +
-             " (--grpc-port " + std::to_string(config_.grpc_port) + " is in use by another process, or the address is not this machine's)";
-    return false;
+    return Status::FailedPrecondition("cannot listen for gRPC on " + config_.host + ":" + std::to_string(config_.grpc_port) +
+             " (--grpc-port " + std::to_string(config_.grpc_port) + " is in use by another process, or the address is not this machine's)");
   }
   // Health by service name as well as for the whole server ("") (grpc doc/health-checking.md).
   for (const char* name : {"fsdyn.v1.Runs", "fsdyn.v1.Analysis"}) grpc_server_->GetHealthCheckService()->SetServingStatus(name, true);
@@ -162,12 +156,11 @@ bool ServerApp::start(std::string* error) {
     ho.tls_key = config_.tls_key;
     ho.tls_client_ca = config_.tls_client_ca;
     http_ = std::make_unique<HttpGateway>(*service_, *executor_, ho);
-    if (!http_->valid(error)) return false;
+    if (Status valid = http_->valid(); !valid.ok()) return valid;
     http_port_ = http_->bind();
     if (http_port_ <= 0) {
-      *error = "cannot listen for HTTP on " + config_.host + ":" + std::to_string(config_.http_port) +
-               " (--http-port " + std::to_string(config_.http_port) + " is in use by another process, or the address is not this machine's)";
-      return false;
+      return Status::FailedPrecondition("cannot listen for HTTP on " + config_.host + ":" + std::to_string(config_.http_port) +
+               " (--http-port " + std::to_string(config_.http_port) + " is in use by another process, or the address is not this machine's)");
     }
     http_->start();
   }
@@ -177,7 +170,7 @@ bool ServerApp::start(std::string* error) {
             {{"db", config_.db_path}, {"grpc_port", grpc_port_}, {"http_port", http_port_}, {"workers", eo.workers},
              {"auth", auth ? "tokens" : "off"}, {"users", static_cast<int64_t>(tokens->size())},
              {"tls", tls ? (config_.tls_client_ca.empty() ? "on" : "mtls") : "off"}});
-  return true;
+  return Status::Ok();
 }
 
 void ServerApp::shutdown() {

@@ -44,9 +44,10 @@ class ServerApp {
   ~ServerApp();
 
   // Loads the tokens, opens the store, requeues interrupted runs, starts workers and both transports. On
-  // failure returns false with *error set (every token-file problem, one a line). Warnings (e.g. a token file
+  // failure returns why (FailedPrecondition: bad flags or files, every token-file problem one a line, the
+  // database owned by another server, a port in use; or the store's own Status). Warnings (e.g. a token file
   // others may read) are logged.
-  bool start(std::string* error);
+  Status start();
   int grpc_port() const { return grpc_port_; }
   int http_port() const { return http_port_; }
 

@@ -109,21 +109,18 @@ TEST_F(GatewayDefects, BadArtifactNamesAre400NamingTheField) {
 }
 
 // Part 3: 64 half-open connections stalled /healthz for 4.4 s on main (a fixed pool of 64 threads, each held
-// by an idle socket until its read timeout). With 96 idle sockets /healthz still answers at once. The bound
-// is 1 s rather than the 0.5 s aimed at, for a loaded shared test machine; main's 4.4 s fails it either way.
+// by an idle socket until cpp-httplib's 5 s keep-alive wait ends; measured again here: 128 idle sockets,
+// 1.6 s). With 128 idle sockets /healthz answers within 0.5 s.
 TEST_F(GatewayDefects, IdleConnectionsDoNotStarveHealthz) {
   std::vector<int> idle;
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
   addr.sin_port = htons(static_cast<uint16_t>(h_->server().http_port()));
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  for (int i = 0; i < 96; ++i) {
+  for (int i = 0; i < 128; ++i) {
     const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
     ASSERT_GE(fd, 0);
     ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0) << std::strerror(errno);
-    if (i % 2) {
-      ASSERT_EQ(::send(fd, "GET /healthz HTTP/1.1\r\n", 23, 0), 23);  // half a request
-    }
     idle.push_back(fd);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // every socket accepted and holding a thread
@@ -135,8 +132,8 @@ TEST_F(GatewayDefects, IdleConnectionsDoNotStarveHealthz) {
   for (int fd : idle) ::close(fd);
   ASSERT_TRUE(res);
   EXPECT_EQ(res->status, 200);
-  EXPECT_LT(took, 1.0) << "/healthz took " << took << " s behind 96 idle connections";
-  std::printf("/healthz behind 96 idle connections: %.3f s\n", took);
+  EXPECT_LT(took, 0.5) << "/healthz took " << took << " s behind 128 idle connections";
+  std::printf("/healthz behind 128 idle connections: %.3f s\n", took);
 }
 
 // Part 5: `fsdyn watch` on a terminal shows the run's progress as it goes (main drew "[-----] 0.0%  t=0 s"

@@ -9,6 +9,7 @@
 
 #include "server/caller.h"
 #include "server/run_service.h"
+#include "server/status_mapping.h"
 
 namespace fsdyn::server {
 namespace {
@@ -47,7 +48,7 @@ class OwnerScopeTest : public ::testing::Test {
     r.set_example("rig/seed_nominal");
     r.set_request_id(request_id);
     auto run = service_->create_run(r);
-    EXPECT_TRUE(run.ok()) << (run.ok() ? "" : run.error().message);
+    EXPECT_TRUE(run.ok()) << (run.ok() ? "" : run.status().message);
     return run.ok() ? run.value().id() : "";
   }
   fsdyn::v1::Run wait_as(const Caller& who, const std::string& id) {
@@ -81,10 +82,10 @@ TEST_F(OwnerScopeTest, AnotherUsersRunLooksAbsentOnEveryMethod) {
     auto none = call(absent);
     ASSERT_FALSE(mine.ok()) << what << ": bob reached alice's run";
     ASSERT_FALSE(none.ok());
-    EXPECT_EQ(mine.error().code, grpc::StatusCode::NOT_FOUND) << what;
-    EXPECT_EQ(none.error().code, grpc::StatusCode::NOT_FOUND) << what;
+    EXPECT_EQ(mine.status().code, Status::Code::kNotFound) << what;
+    EXPECT_EQ(none.status().code, Status::Code::kNotFound) << what;
     // The same answer but for the id itself: nothing tells that the id is taken.
-    std::string m = mine.error().message, n = none.error().message;
+    std::string m = mine.status().message, n = none.status().message;
     m.replace(m.find(id), id.size(), "ID");
     n.replace(n.find(absent), absent.size(), "ID");
     EXPECT_EQ(m, n) << what;
@@ -103,7 +104,7 @@ TEST_F(OwnerScopeTest, AnotherUsersRunLooksAbsentOnEveryMethod) {
   sr.set_id(id);
   auto err = service_->stream_results(sr, [&](const fsdyn::v1::ResultChunk&) { return ++chunks, true; }, [] { return false; });
   ASSERT_TRUE(err);
-  EXPECT_EQ(err->code, grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(err->code, Status::Code::kNotFound);
   EXPECT_EQ(chunks, 0);
   fsdyn::v1::ListRunsRequest all;
   EXPECT_EQ(service_->list_runs(all).value().total_size(), 0);
@@ -147,10 +148,10 @@ TEST_F(OwnerScopeTest, NoCallerIsRefusedAndSeesNothing) {
   r.set_example("rig/seed_nominal");
   auto created = service_->create_run(r);
   ASSERT_FALSE(created.ok());
-  EXPECT_EQ(created.error().code, grpc::StatusCode::UNAUTHENTICATED);
+  EXPECT_EQ(created.status().code, Status::Code::kUnauthenticated);
   fsdyn::v1::GetRunRequest g;
   g.set_id(id);
-  EXPECT_EQ(service_->get_run(g).error().code, grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(service_->get_run(g).status().code, Status::Code::kNotFound);
   EXPECT_EQ(service_->list_runs({}).value().total_size(), 0);
 }
 
@@ -163,8 +164,8 @@ TEST_F(OwnerScopeTest, RequestIdOfAnotherUserDoesNotHandBackTheirRun) {
   r.set_request_id("req-1");
   auto again = service_->create_run(r);
   ASSERT_FALSE(again.ok());
-  EXPECT_EQ(again.error().code, grpc::StatusCode::ALREADY_EXISTS);
-  EXPECT_EQ(again.error().message.find(id), std::string::npos);
+  EXPECT_EQ(again.status().code, Status::Code::kAlreadyExists);
+  EXPECT_EQ(again.status().message.find(id), std::string::npos);
 }
 
 TEST_F(OwnerScopeTest, PerUserQueueLimitNamesItsValue) {
@@ -178,10 +179,10 @@ TEST_F(OwnerScopeTest, PerUserQueueLimitNamesItsValue) {
   r.set_example("rig/seed_nominal");
   auto third = service_->create_run(r);
   ASSERT_FALSE(third.ok());
-  EXPECT_EQ(third.error().code, grpc::StatusCode::RESOURCE_EXHAUSTED);
-  EXPECT_EQ(third.error().quota_subject, "max_queued_per_user");
-  EXPECT_EQ(third.error().http_status_override, 429);
-  EXPECT_NE(third.error().message.find("max_queued_per_user = 2"), std::string::npos) << third.error().message;
+  EXPECT_EQ(third.status().code, Status::Code::kResourceExhausted);
+  EXPECT_EQ(third.status().quota_subject, "max_queued_per_user");
+  EXPECT_EQ(http_status_of(third.status()), 429);
+  EXPECT_NE(third.status().message.find("max_queued_per_user = 2"), std::string::npos) << third.status().message;
   CallerScope bob(kBob);
   EXPECT_TRUE(service_->create_run(r).ok());  // bob's own queue is empty
 }
@@ -197,8 +198,8 @@ TEST_F(OwnerScopeTest, StreamSlotsPerClientAreCountedAndGivenBack) {
   EXPECT_EQ(service_->open_streams(), 2);
   auto c = service_->acquire_stream_lease();
   ASSERT_FALSE(c.ok());
-  EXPECT_EQ(c.error().quota_subject, "max_streams_per_client");
-  EXPECT_NE(c.error().message.find("max_streams_per_client = 2"), std::string::npos);
+  EXPECT_EQ(c.status().quota_subject, "max_streams_per_client");
+  EXPECT_NE(c.status().message.find("max_streams_per_client = 2"), std::string::npos);
   {
     CallerScope bob(kBob);
     EXPECT_TRUE(service_->acquire_stream_lease().ok());  // another client; released at once

@@ -76,7 +76,7 @@ TEST(SolverFault, AThrowingSolverFailsOnlyItsOwnRun) {
     fsdyn::v1::CreateRunRequest r;
     *r.mutable_spec() = spec;
     auto made = service.create_run(r);
-    ASSERT_TRUE(made.ok()) << made.error().message;
+    ASSERT_TRUE(made.ok()) << made.status().message;
     ids.push_back(made.value().id());
   }
   std::vector<fsdyn::v1::Run> done;

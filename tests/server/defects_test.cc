@@ -115,7 +115,7 @@ class DefectsTest : public ::testing::Test {
   }
 
  protected:
-  static std::set<std::string> fields_of(const ApiError& e) {
+  static std::set<std::string> fields_of(const Status& e) {
     std::set<std::string> out;
     for (const auto& v : e.field_violations) out.insert(v.field);
     return out;
@@ -126,7 +126,7 @@ class DefectsTest : public ::testing::Test {
     req.mutable_spec()->set_title(title);
     req.set_request_id(request_id);
     auto r = service_->create_run(req);
-    EXPECT_TRUE(r.ok()) << r.error().message;
+    EXPECT_TRUE(r.ok()) << r.status().message;
     return r.ok() ? r.value().id() : "";
   }
 
@@ -146,11 +146,11 @@ TEST_F(DefectsTest, ANanAndARangeErrorAreBothNamed) {
   req.mutable_spec()->mutable_rig()->mutable_upper()->set_mass(-1);
   auto r = service_->create_run(req);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, grpc::StatusCode::INVALID_ARGUMENT);
-  const auto fields = fields_of(r.error());
-  EXPECT_TRUE(fields.count("rig.spin.rate")) << r.error().message;
-  EXPECT_TRUE(fields.count("rig.upper.mass")) << r.error().message;
-  EXPECT_EQ(std::count_if(r.error().field_violations.begin(), r.error().field_violations.end(),
+  EXPECT_EQ(r.status().code, Status::Code::kInvalidArgument);
+  const auto fields = fields_of(r.status());
+  EXPECT_TRUE(fields.count("rig.spin.rate")) << r.status().message;
+  EXPECT_TRUE(fields.count("rig.upper.mass")) << r.status().message;
+  EXPECT_EQ(std::count_if(r.status().field_violations.begin(), r.status().field_violations.end(),
                           [](const FieldViolation& v) { return v.field == "rig.spin.rate"; }),
             1);
 }
@@ -169,17 +169,17 @@ TEST_F(DefectsTest, OversizedTextFieldsAreRefusedByName) {
   (*req.mutable_labels())["big"] = std::string(300, 'v');
   auto r = service_->create_run(req);
   ASSERT_FALSE(r.ok());
-  const auto fields = fields_of(r.error());
-  for (const char* f : {"title", "request_id", "labels", "labels[big]"}) EXPECT_TRUE(fields.count(f)) << f << ": " << r.error().message;
-  EXPECT_LT(r.error().message.size(), 2000u);  // the answer does not echo the text
+  const auto fields = fields_of(r.status());
+  for (const char* f : {"title", "request_id", "labels", "labels[big]"}) EXPECT_TRUE(fields.count(f)) << f << ": " << r.status().message;
+  EXPECT_LT(r.status().message.size(), 2000u);  // the answer does not echo the text
 
   fsdyn::v1::ListRunsRequest list;
   list.set_filter(std::string(5000, 'x'));
   list.set_page_token(std::string(1000, 'p'));
   auto l = service_->list_runs(list);
   ASSERT_FALSE(l.ok());
-  EXPECT_TRUE(fields_of(l.error()).count("filter"));
-  EXPECT_TRUE(fields_of(l.error()).count("page_token"));
+  EXPECT_TRUE(fields_of(l.status()).count("filter"));
+  EXPECT_TRUE(fields_of(l.status()).count("page_token"));
 }
 
 // Part 3: a retry with the same request_id and another payload is an error naming request_id (main answered
@@ -193,10 +193,10 @@ TEST_F(DefectsTest, ARequestIdReusedWithAnotherSpecIsRefused) {
   other.set_request_id("req-1");
   auto r = service_->create_run(other);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, grpc::StatusCode::INVALID_ARGUMENT);
-  EXPECT_EQ(r.error().reason, "REQUEST_ID_REUSED");
-  EXPECT_TRUE(fields_of(r.error()).count("request_id"));
-  EXPECT_NE(r.error().message.find(first), std::string::npos);
+  EXPECT_EQ(r.status().code, Status::Code::kInvalidArgument);
+  EXPECT_EQ(r.status().reason, "REQUEST_ID_REUSED");
+  EXPECT_TRUE(fields_of(r.status()).count("request_id"));
+  EXPECT_NE(r.status().message.find(first), std::string::npos);
   // Labels and priority are part of the request too.
   fsdyn::v1::CreateRunRequest relabelled;
   *relabelled.mutable_spec() = example("rig/seed_nominal");
@@ -249,7 +249,7 @@ TEST_F(DefectsTest, KeysetPagesNeitherSkipNorRepeatAndQueryChannelsOnce) {
   while (!token.empty()) {
     req.set_page_token(token);
     auto page = service_->list_runs(req);
-    ASSERT_TRUE(page.ok()) << page.error().message;
+    ASSERT_TRUE(page.ok()) << page.status().message;
     for (const auto& r : page.value().runs()) seen.push_back(r.id());
     token = page.value().next_page_token();
   }
@@ -264,29 +264,29 @@ TEST_F(DefectsTest, AStorageFaultIsInternalNotNotFound) {
   probe_->fail_get_run = true;
   fsdyn::v1::GetRunRequest g;
   g.set_id(id);
-  EXPECT_EQ(service_->get_run(g).error().code, grpc::StatusCode::INTERNAL);
+  EXPECT_EQ(service_->get_run(g).status().code, Status::Code::kInternal);
   fsdyn::v1::WaitRunRequest w;
   w.set_id(id);
-  EXPECT_EQ(service_->wait_run(w, std::chrono::steady_clock::now()).error().code, grpc::StatusCode::INTERNAL);
+  EXPECT_EQ(service_->wait_run(w, std::chrono::steady_clock::now()).status().code, Status::Code::kInternal);
   fsdyn::v1::ReadTimeHistoryRequest h;
   h.set_id(id);
-  EXPECT_EQ(service_->read_time_history(h).error().code, grpc::StatusCode::INTERNAL);
+  EXPECT_EQ(service_->read_time_history(h).status().code, Status::Code::kInternal);
   fsdyn::v1::ListRunArtifactsRequest la;
   la.set_id(id);
-  EXPECT_EQ(service_->list_run_artifacts(la).error().code, grpc::StatusCode::INTERNAL);
+  EXPECT_EQ(service_->list_run_artifacts(la).status().code, Status::Code::kInternal);
   fsdyn::v1::ReadRunArtifactRequest ra;
   ra.set_id(id);
   ra.set_name("x.vti");
-  EXPECT_EQ(service_->read_run_artifact(ra).error().code, grpc::StatusCode::INTERNAL);
+  EXPECT_EQ(service_->read_run_artifact(ra).status().code, Status::Code::kInternal);
   fsdyn::v1::CancelRunRequest c;
   c.set_id(id);
   auto cancelled = service_->cancel_run(c);
-  EXPECT_NE(cancelled.ok() ? grpc::StatusCode::OK : cancelled.error().code, grpc::StatusCode::NOT_FOUND);
+  EXPECT_NE(cancelled.ok() ? Status::Code::kOk : cancelled.status().code, Status::Code::kNotFound);
   fsdyn::v1::StreamRunResultsRequest s;
   s.set_id(id);
   auto err = service_->stream_results(s, [](const fsdyn::v1::ResultChunk&) { return true; }, [] { return false; });
   ASSERT_TRUE(err.has_value());
-  EXPECT_EQ(err->code, grpc::StatusCode::INTERNAL);
+  EXPECT_EQ(err->code, Status::Code::kInternal);
   probe_->fail_get_run = false;
   EXPECT_TRUE(service_->get_run(g).ok());
 }
@@ -307,8 +307,8 @@ TEST_F(DefectsTest, CancelOfAnEndedRunFollowsTheDocumentedRule) {
   c.set_id(done);
   auto r = service_->cancel_run(c);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, grpc::StatusCode::FAILED_PRECONDITION);
-  EXPECT_EQ(r.error().reason, "RUN_ALREADY_ENDED");
+  EXPECT_EQ(r.status().code, Status::Code::kFailedPrecondition);
+  EXPECT_EQ(r.status().reason, "RUN_ALREADY_ENDED");
 }
 
 // Part 5: a US-units spec is told the value it wrote (main quoted the SI value: "got -0.3048").
@@ -320,7 +320,7 @@ TEST_F(DefectsTest, AUsUnitsViolationQuotesTheValueAsWritten) {
   auto r = service_->create_run(req);
   ASSERT_FALSE(r.ok());
   std::string description;
-  for (const auto& v : r.error().field_violations)
+  for (const auto& v : r.status().field_violations)
     if (v.field == "rig.pendulum.length") description = v.description;
   EXPECT_NE(description.find("got -1 as written"), std::string::npos) << description;
   EXPECT_NE(description.find("-0.3048 in SI"), std::string::npos) << description;  // 1 ft = 0.3048 m exactly
@@ -340,8 +340,8 @@ TEST_F(DefectsTest, ArtifactNamesWithControlCharactersAreRefused) {
   ra.set_name(std::string("slosh.pvd\0.txt", 14));
   auto r = service_->read_run_artifact(ra);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, grpc::StatusCode::INVALID_ARGUMENT);
-  EXPECT_EQ(r.error().field_violations.at(0).field, "name");
+  EXPECT_EQ(r.status().code, Status::Code::kInvalidArgument);
+  EXPECT_EQ(r.status().field_violations.at(0).field, "name");
   ra.set_name("a\tb");
   EXPECT_FALSE(service_->read_run_artifact(ra).ok());
 }

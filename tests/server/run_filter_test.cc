@@ -8,17 +8,17 @@ namespace {
 
 TEST(RunFilter, EmptyFilterMatchesEverything) {
   storage::RunQuery q;
-  EXPECT_EQ(parse_run_filter("", &q), "");
+  EXPECT_TRUE(parse_run_filter("", &q).ok());
   EXPECT_FALSE(q.kind);
   EXPECT_TRUE(q.states.empty());
 }
 
 TEST(RunFilter, ConjunctionOfEveryField) {
   storage::RunQuery q;
-  ASSERT_EQ(parse_run_filter(R"(kind = "rig" AND state = succeeded AND state=FAILED AND labels.campaign = "a b")"
-                             R"( AND create_time > "2026-01-01T00:00:00Z" AND priority >= 2)",
-                             &q),
-            "");
+  ASSERT_TRUE(parse_run_filter(R"(kind = "rig" AND state = succeeded AND state=FAILED AND labels.campaign = "a b")"
+                               R"( AND create_time > "2026-01-01T00:00:00Z" AND priority >= 2)",
+                               &q)
+                  .ok());
   EXPECT_EQ(*q.kind, "rig");
   ASSERT_EQ(q.states.size(), 2u);
   EXPECT_EQ(q.states[0], storage::RunState::kSucceeded);
@@ -30,13 +30,13 @@ TEST(RunFilter, ConjunctionOfEveryField) {
 
 TEST(RunFilter, RefusalsNameTheOffendingPart) {
   storage::RunQuery q;
-  EXPECT_NE(parse_run_filter("colour = red", &q).find("colour"), std::string::npos);
-  EXPECT_NE(parse_run_filter("kind = rig OR kind = flex", &q).find("OR"), std::string::npos);
-  EXPECT_NE(parse_run_filter("state = DONE", &q).find("DONE"), std::string::npos);
-  EXPECT_NE(parse_run_filter("create_time > yesterday", &q).find("yesterday"), std::string::npos);
-  EXPECT_NE(parse_run_filter("kind =", &q).find("incomplete"), std::string::npos);
-  EXPECT_NE(parse_run_filter("kind = \"rig", &q).find("unterminated"), std::string::npos);
-  EXPECT_NE(parse_run_filter("kind = rig AND", &q).find("AND"), std::string::npos);
+  EXPECT_NE(parse_run_filter("colour = red", &q).message.find("colour"), std::string::npos);
+  EXPECT_NE(parse_run_filter("kind = rig OR kind = flex", &q).message.find("OR"), std::string::npos);
+  EXPECT_NE(parse_run_filter("state = DONE", &q).message.find("DONE"), std::string::npos);
+  EXPECT_NE(parse_run_filter("create_time > yesterday", &q).message.find("yesterday"), std::string::npos);
+  EXPECT_NE(parse_run_filter("kind =", &q).message.find("incomplete"), std::string::npos);
+  EXPECT_NE(parse_run_filter("kind = \"rig", &q).message.find("unterminated"), std::string::npos);
+  EXPECT_NE(parse_run_filter("kind = rig AND", &q).message.find("AND"), std::string::npos);
 }
 
 TEST(RunFilter, Rfc3339WithOffsetAndFraction) {
@@ -49,11 +49,11 @@ TEST(RunFilter, Rfc3339WithOffsetAndFraction) {
 
 TEST(RunOrder, KnownOrdersOnly) {
   storage::RunQuery q;
-  EXPECT_EQ(parse_run_order("priority desc", &q), "");
+  EXPECT_TRUE(parse_run_order("priority desc", &q).ok());
   EXPECT_EQ(q.order, storage::RunQuery::Order::kPriorityDesc);
-  EXPECT_EQ(parse_run_order("create_time", &q), "");
+  EXPECT_TRUE(parse_run_order("create_time", &q).ok());
   EXPECT_EQ(q.order, storage::RunQuery::Order::kCreateTimeAsc);
-  EXPECT_NE(parse_run_order("name", &q), "");
+  EXPECT_FALSE(parse_run_order("name", &q).ok());
 }
 
 }  // namespace

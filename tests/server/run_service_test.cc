@@ -2,6 +2,7 @@
 // Checks the contracts of docs/api.md: idempotent create, validate_only, every violation at once, limits,
 // wait, stream resume by after_seq with a terminal last message, decimated history, cancel and paging.
 #include "server/run_service.h"
+#include "server/status_mapping.h"
 
 #include <filesystem>
 #include <fstream>
@@ -66,9 +67,9 @@ TEST_F(RunServiceTest, MissingKindIsOneViolationNamedSpec) {
   fsdyn::v1::CreateRunRequest req;
   auto r = service_->create_run(req);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, grpc::StatusCode::INVALID_ARGUMENT);
-  ASSERT_EQ(r.error().field_violations.size(), 1u);
-  EXPECT_EQ(r.error().field_violations[0].field, "spec");
+  EXPECT_EQ(r.status().code, Status::Code::kInvalidArgument);
+  ASSERT_EQ(r.status().field_violations.size(), 1u);
+  EXPECT_EQ(r.status().field_violations[0].field, "spec");
 }
 
 TEST_F(RunServiceTest, UnknownExampleNamesTheField) {
@@ -76,7 +77,7 @@ TEST_F(RunServiceTest, UnknownExampleNamesTheField) {
   req.set_example("rig/no_such_case");
   auto r = service_->create_run(req);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().field_violations.at(0).field, "example");
+  EXPECT_EQ(r.status().field_violations.at(0).field, "example");
 }
 
 #ifdef FSDYN_HAVE_RIG
@@ -88,9 +89,9 @@ TEST_F(RunServiceTest, NonFiniteNumbersAndBadLabelsAllReportedAtOnce) {
   auto r = service_->create_run(req);
   ASSERT_FALSE(r.ok());
   std::set<std::string> fields;
-  for (const auto& v : r.error().field_violations) fields.insert(v.field);
-  EXPECT_TRUE(fields.count("rig.end_time")) << r.error().message;
-  EXPECT_TRUE(fields.count("labels[Bad Key]")) << r.error().message;
+  for (const auto& v : r.status().field_violations) fields.insert(v.field);
+  EXPECT_TRUE(fields.count("rig.end_time")) << r.status().message;
+  EXPECT_TRUE(fields.count("labels[Bad Key]")) << r.status().message;
 }
 
 TEST_F(RunServiceTest, ValidateOnlyStoresNothing) {
@@ -98,7 +99,7 @@ TEST_F(RunServiceTest, ValidateOnlyStoresNothing) {
   req.set_example("rig/seed_nominal");
   req.set_validate_only(true);
   auto r = service_->create_run(req);
-  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_TRUE(r.ok()) << r.status().message;
   EXPECT_TRUE(r.value().id().empty());
   EXPECT_EQ(service_->list_runs({}).value().total_size(), 0);
 }
@@ -121,9 +122,9 @@ TEST_F(RunServiceTest, SizeLimitIsResourceExhaustedNamingTheLimit) {
   req.set_example("rig/seed_nominal");
   auto r = service_->create_run(req);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, grpc::StatusCode::RESOURCE_EXHAUSTED);
-  EXPECT_EQ(r.error().quota_subject, "max_samples");
-  EXPECT_EQ(r.error().http_status_override, 413);
+  EXPECT_EQ(r.status().code, Status::Code::kResourceExhausted);
+  EXPECT_EQ(r.status().quota_subject, "max_samples");
+  EXPECT_EQ(http_status_of(r.status()), 413);
 }
 
 TEST_F(RunServiceTest, RunCompletesAndStreamsEverySampleOnceWithResume) {
@@ -131,7 +132,7 @@ TEST_F(RunServiceTest, RunCompletesAndStreamsEverySampleOnceWithResume) {
   fsdyn::v1::CreateRunRequest req;
   req.set_example("rig/seed_nominal");
   auto created = service_->create_run(req);
-  ASSERT_TRUE(created.ok()) << created.error().message;
+  ASSERT_TRUE(created.ok()) << created.status().message;
   const std::string id = created.value().id();
 
   // Stream from the start while the run goes: collect data chunks until the terminal message.
@@ -181,7 +182,7 @@ TEST_F(RunServiceTest, RunCompletesAndStreamsEverySampleOnceWithResume) {
   h.add_channels("no_such_channel");
   auto bad = service_->read_time_history(h);
   ASSERT_FALSE(bad.ok());
-  EXPECT_EQ(bad.error().field_violations.at(0).field, "channels[0]");
+  EXPECT_EQ(bad.status().field_violations.at(0).field, "channels[0]");
 }
 
 TEST_F(RunServiceTest, CancelOfQueuedRunEndsItIdempotentlyAndDeleteRemovesIt) {
@@ -201,7 +202,7 @@ TEST_F(RunServiceTest, CancelOfQueuedRunEndsItIdempotentlyAndDeleteRemovesIt) {
   EXPECT_TRUE(service_->delete_run(d).ok());
   fsdyn::v1::GetRunRequest g;
   g.set_id(created.value().id());
-  EXPECT_EQ(service_->get_run(g).error().code, grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(service_->get_run(g).status().code, Status::Code::kNotFound);
 }
 
 TEST_F(RunServiceTest, PagesCoverEveryRunOnceAndTokensAreBound) {
@@ -218,7 +219,7 @@ TEST_F(RunServiceTest, PagesCoverEveryRunOnceAndTokensAreBound) {
   int pages = 0;
   do {
     auto page = service_->list_runs(l);
-    ASSERT_TRUE(page.ok()) << page.error().message;
+    ASSERT_TRUE(page.ok()) << page.status().message;
     for (const auto& r : page.value().runs()) EXPECT_TRUE(seen.insert(r.id()).second);
     EXPECT_EQ(page.value().total_size(), 4);
     l.set_page_token(page.value().next_page_token());
@@ -237,7 +238,7 @@ TEST_F(RunServiceTest, ArtifactsListedReadExactlyConfinedToTheRunAndDeletedWithI
   fsdyn::v1::CreateRunRequest req;
   req.set_example("rig/seed_nominal");
   auto created = service_->create_run(req);
-  ASSERT_TRUE(created.ok()) << created.error().message;
+  ASSERT_TRUE(created.ok()) << created.status().message;
   const std::string id = created.value().id();
   executor_->start();
   EXPECT_EQ(wait(id).state(), fsdyn::v1::Run::SUCCEEDED);
@@ -251,7 +252,7 @@ TEST_F(RunServiceTest, ArtifactsListedReadExactlyConfinedToTheRunAndDeletedWithI
   fsdyn::v1::ListRunArtifactsRequest l;
   l.set_id("runs/" + id);
   auto list = service_->list_run_artifacts(l);
-  ASSERT_TRUE(list.ok()) << list.error().message;
+  ASSERT_TRUE(list.ok()) << list.status().message;
   ASSERT_EQ(list.value().artifacts_size(), 2);  // files only, by name: the sub-folder is not one
   EXPECT_EQ(list.value().artifacts(0).name(), "fields.pvd");
   EXPECT_EQ(list.value().artifacts(1).name(), "fields_0001.vti");
@@ -261,19 +262,19 @@ TEST_F(RunServiceTest, ArtifactsListedReadExactlyConfinedToTheRunAndDeletedWithI
   r.set_id(id);
   r.set_name("fields_0001.vti");
   auto file = service_->read_run_artifact(r);
-  ASSERT_TRUE(file.ok()) << file.error().message;
+  ASSERT_TRUE(file.ok()) << file.status().message;
   EXPECT_EQ(file.value().content(), bytes);
   for (const char* bad : {"../secret.txt", "..", "sub/x", "", "sub"}) {
     r.set_name(bad);
     auto refused = service_->read_run_artifact(r);
     ASSERT_FALSE(refused.ok()) << bad;
-    EXPECT_EQ(refused.error().code, grpc::StatusCode::INVALID_ARGUMENT) << bad;
-    EXPECT_EQ(refused.error().field_violations.at(0).field, "name") << bad;
+    EXPECT_EQ(refused.status().code, Status::Code::kInvalidArgument) << bad;
+    EXPECT_EQ(refused.status().field_violations.at(0).field, "name") << bad;
   }
   r.set_name("absent.vti");
-  EXPECT_EQ(service_->read_run_artifact(r).error().code, grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(service_->read_run_artifact(r).status().code, Status::Code::kNotFound);
   l.set_id("no-such-run");
-  EXPECT_EQ(service_->list_run_artifacts(l).error().code, grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(service_->list_run_artifacts(l).status().code, Status::Code::kNotFound);
 
   fsdyn::v1::DeleteRunRequest d;
   d.set_id(id);
