@@ -47,6 +47,7 @@ set(CPACK_PACKAGE_CONTACT "fsdyn maintainers <fsdyn@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "fluid-structure dynamics simulation service: fsdynd server and fsdyn CLI")
 set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
 set(CPACK_SET_DESTDIR ON)  # install(CODE) above writes under DESTDIR with the real prefix (/usr, /etc)
+set(CPACK_INSTALL_PREFIX "/usr")  # the prefix CPack installs with when it uses DESTDIR
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
