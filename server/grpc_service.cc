@@ -1,5 +1,9 @@
 #include "server/grpc_service.h"
 
+#include <grpc/grpc_security_constants.h>
+
+#include "server/status_mapping.h"
+
 namespace fsdyn::server {
 
 std::string peer_host(const std::string& peer) {
@@ -13,7 +17,14 @@ std::optional<Caller> authenticate_call(const grpc::ServerContext& context, cons
   if (tokens == nullptr || tokens->empty()) return Caller{kLocalUser, true, peer_host(context.peer())};
   const auto& md = context.client_metadata();
   auto it = md.find("authorization");
-  if (it == md.end()) return std::nullopt;
+  if (it == md.end()) {
+    // No token: a client certificate that TLS verified may name the user (server/cert_users.h). gRPC sets
+    // x509_common_name only for a verified peer certificate.
+    if (!tokens->has_cert_users() || !context.auth_context()) return std::nullopt;
+    const auto cn = context.auth_context()->FindPropertyValues(GRPC_X509_CN_PROPERTY_NAME);
+    if (cn.empty()) return std::nullopt;
+    return tokens->authenticate_certificate(std::string_view(cn.front().data(), cn.front().size()));
+  }
   return tokens->authenticate(std::string_view(it->second.data(), it->second.size()));
 }
 
@@ -22,10 +33,10 @@ namespace {
 template <typename T, typename Call>
 grpc::Status answer(const grpc::ServerContext* ctx, const std::shared_ptr<const TokenTable>& tokens, T* out, Call&& call) {
   auto caller = authenticate_call(*ctx, tokens.get());
-  if (!caller) return to_grpc_status(ApiError::unauthenticated());
+  if (!caller) return to_grpc_status(api::unauthenticated());
   CallerScope scope(std::move(*caller));
   auto result = call();
-  if (!result.ok()) return to_grpc_status(result.error());
+  if (!result.ok()) return to_grpc_status(result.status());
   *out = std::move(result.value());
   return grpc::Status::OK;
 }
@@ -56,12 +67,12 @@ grpc::Status GrpcRunsService::WaitRun(grpc::ServerContext* c, const fsdyn::v1::W
 grpc::Status GrpcRunsService::StreamRunResults(grpc::ServerContext* c, const fsdyn::v1::StreamRunResultsRequest* r,
                                                grpc::ServerWriter<fsdyn::v1::ResultChunk>* writer) {
   auto caller = authenticate_call(*c, token_.get());
-  if (!caller) return to_grpc_status(ApiError::unauthenticated());
+  if (!caller) return to_grpc_status(api::unauthenticated());
   CallerScope scope(std::move(*caller));
   auto err = service_.stream_results(
       *r, [&](const fsdyn::v1::ResultChunk& chunk) { return writer->Write(chunk); }, [&] { return c->IsCancelled(); });
   if (err) return to_grpc_status(*err);
-  if (service_.draining()) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is draining; resume with after_seq elsewhere or later");
+  if (service_.draining()) return to_grpc_status(Status::Unavailable("server is draining; resume with after_seq elsewhere or later"));
   return grpc::Status::OK;
 }
 grpc::Status GrpcRunsService::ReadTimeHistory(grpc::ServerContext* c, const fsdyn::v1::ReadTimeHistoryRequest* r, fsdyn::v1::TimeHistory* o) {

@@ -4,6 +4,8 @@
 #include <random>
 #include <thread>
 
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <google/protobuf/util/json_util.h>
 
 #include "examples/embedded_examples.h"
@@ -11,6 +13,7 @@
 #include "server/caller.h"
 #include "server/decimate.h"
 #include "server/page_token.h"
+#include "server/request_limits.h"
 #include "server/run_artifacts.h"
 #include "server/run_convert.h"
 #include "server/run_filter.h"
@@ -57,12 +60,65 @@ std::vector<FieldViolation> channel_indexes(const std::vector<storage::ChannelRe
   return bad;
 }
 
-ApiResult<fsdyn::v1::Run> load_run(storage::Store& store, const std::string& name) {
+// The API error of a failed Store::get_run: NOT_FOUND only when the run is absent; a storage fault stays a
+// fault (INTERNAL, UNAVAILABLE, DATA_LOSS), never "not found" (issue 14 part 4).
+Status run_lookup_error(const storage::Status& st, const std::string& id) {
+  switch (st.code) {
+    case storage::Status::Code::kNotFound: return api::run_not_found(id);
+    case storage::Status::Code::kUnavailable:
+      return Status::Unavailable("the run store is unavailable reading run " + id + ": " + st.message).with_reason("INTERNAL");
+    case storage::Status::Code::kDataLoss: return api::data_loss("run " + id + ": " + st.message);
+    default: return api::internal("could not read run " + id + ": " + st.message);
+  }
+}
+
+// An id is a run id or "runs/ID", bounded, without control characters.
+std::optional<Status> check_id(const std::string& id) {
+  if (id.empty()) return api::invalid_argument("id: must be set", {{"id", "must be set"}});
+  if (id.size() > kMaxIdBytes || has_control_characters(id))
+    return api::invalid_argument("id: not a run id", {{"id", "must be at most " + std::to_string(kMaxIdBytes) +
+                                                                      " printable characters"}});
+  return std::nullopt;
+}
+
+StatusOr<fsdyn::v1::Run> load_run(storage::Store& store, const std::string& name) {
   const std::string id = run_id_of(name);
-  if (id.empty()) return ApiError::invalid_argument("id: must be set", {{"id", "must be set"}});
+  if (auto bad = check_id(id)) return *bad;
   auto rec = store.get_run(id);
-  if (!rec) return ApiError::not_found(id);
+  if (!rec) return run_lookup_error(rec.status(), id);
   return to_api_run(*rec, store.channels(id));
+}
+
+// Bounds of the channel names a read asks for (request_limits.h).
+std::vector<FieldViolation> check_channel_names(const google::protobuf::RepeatedPtrField<std::string>& names) {
+  FieldViolations out;
+  if (static_cast<size_t>(names.size()) > kMaxChannelsRequested)
+    out.add("channels", "at most " + std::to_string(kMaxChannelsRequested) + " channels, got " + std::to_string(names.size()));
+  for (int i = 0; i < names.size(); ++i)
+    check_length("channels[" + std::to_string(i) + "]", names.Get(i), kMaxChannelNameBytes, out);
+  return out.list();
+}
+
+// Hash of the canonical request a request_id stands for (spec, labels, priority, wall time; the title is in
+// the spec): a retry must send the same, docs/api.md "Retries". FNV-1a over the deterministic serialization,
+// stable across processes and builds of the same proto.
+std::string request_hash(const fsdyn::v1::RunSpec& spec, const fsdyn::v1::CreateRunRequest& request) {
+  std::string bytes;
+  {
+    google::protobuf::io::StringOutputStream raw(&bytes);
+    google::protobuf::io::CodedOutputStream out(&raw);
+    out.SetSerializationDeterministic(true);
+    spec.SerializeToCodedStream(&out);
+  }
+  const std::map<std::string, std::string> labels(request.labels().begin(), request.labels().end());
+  for (const auto& [k, v] : labels) bytes.append("\x1fL").append(k).append("=").append(v);
+  bytes.append("\x1fP").append(std::to_string(request.priority()));
+  bytes.append("\x1fW").append(std::to_string(request.max_wall_time().seconds())).append(".").append(std::to_string(request.max_wall_time().nanos()));
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  char hex[24];
+  std::snprintf(hex, sizeof hex, "f1.%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 }  // namespace
@@ -86,7 +142,7 @@ class RunService::ClientStreamLease final : public StreamLease {
   const std::string client_;
 };
 
-ApiResult<std::shared_ptr<StreamLease>> RunService::acquire_stream_lease() {
+StatusOr<std::shared_ptr<StreamLease>> RunService::acquire_stream_lease() {
   const Caller* caller = current_caller();
   const std::string client = caller ? caller->client : std::string(kLocalUser);
   std::lock_guard lock(streams_mu_);
@@ -94,11 +150,10 @@ ApiResult<std::shared_ptr<StreamLease>> RunService::acquire_stream_lease() {
   if (limits_.max_streams_per_client > 0 && open >= limits_.max_streams_per_client) {
     if (open == 0) streams_.erase(client);
     ++counters_.limit_refusals;
-    return ApiError::resource_exhausted("max_streams_per_client",
+    return api::limit_exceeded("max_streams_per_client",
                                         "client " + client + " already has " + std::to_string(open) +
                                             " result streams open, the limit of max_streams_per_client = " +
-                                            std::to_string(limits_.max_streams_per_client) + "; close one first",
-                                        429);
+                                            std::to_string(limits_.max_streams_per_client) + "; close one first", Status::Exhaustion::kTooMany);
   }
   ++open;
   return std::shared_ptr<StreamLease>(std::make_shared<ClientStreamLease>(*this, client));
@@ -111,75 +166,102 @@ int64_t RunService::open_streams() const {
   return n;
 }
 
-std::optional<ApiError> RunService::validate_spec(const fsdyn::v1::RunSpec& spec, std::vector<FieldViolation>* violations,
+std::optional<Status> RunService::validate_spec(const fsdyn::v1::RunSpec& spec, std::vector<FieldViolation>* violations,
                                                   const fsdyn::v1::CreateRunRequest& request) {
   FieldViolations out;
   if (spec.kind_case() == fsdyn::v1::RunSpec::KIND_NOT_SET) {
     out.add("spec", "must set exactly one job kind: rig, sweep, flex, slosh or swim");
   }
+  if (static_cast<size_t>(request.labels().size()) > kMaxLabels)
+    out.add("labels", "at most " + std::to_string(kMaxLabels) + " labels, got " + std::to_string(request.labels().size()));
   for (const auto& [k, v] : request.labels()) {
-    if (!valid_label_key(k)) out.add("labels[" + k + "]", "label keys are 1-63 characters of [a-z0-9_.-]");
-    if (v.size() > 255) out.add("labels[" + k + "]", "label values are at most 255 characters");
+    // A bad key is named by its first characters only: the key itself may be the oversized text.
+    const std::string name = "labels[" + (k.size() > kMaxLabelKeyBytes ? k.substr(0, kMaxLabelKeyBytes) + "..." : k) + "]";
+    if (!valid_label_key(k)) out.add(name, "label keys are 1-63 characters of [a-z0-9_.-]");
+    if (v.size() > kMaxLabelValueBytes) out.add(name, "label values are at most 255 characters");
+    else if (has_control_characters(v)) out.add(name, "label values must not hold control characters");
   }
+  if (check_length("request_id", request.request_id(), kMaxRequestIdBytes, out) && has_control_characters(request.request_id()))
+    out.add("request_id", "must not hold control characters");
   if (request.priority() < -1000 || request.priority() > 1000) out.add("priority", "must be in [-1000, 1000]");
   if (request.max_wall_time().seconds() < 0 || request.max_wall_time().nanos() < 0)
     out.add("max_wall_time", "must be >= 0");
-  check_all_numbers_finite(spec, out);
+  check_spec_fields(spec, kMaxSpecStringBytes, out);
   const jobs::JobKind* kind = nullptr;
   if (spec.kind_case() != fsdyn::v1::RunSpec::KIND_NOT_SET) {
     kind = jobs::find_job_kind(spec.kind_case());
     if (!kind) out.add(jobs::kind_name(spec), "job kind '" + jobs::kind_name(spec) + "' is not available in this server build");
   }
-  if (!kind || !out.empty()) {
-    *violations = out.list();
-    return std::nullopt;
+  // The one conversion of the spec (JobKind::prepare): its violations, the bound it is over, or its estimate.
+  // It runs whatever was found above, so that one answer names every problem (a NaN and a range error both);
+  // a field already reported is not reported twice (a NaN also fails "must be > 0").
+  std::optional<StatusOr<jobs::PreparedRun>> prepared;
+  if (kind) {
+    try {
+      prepared = kind->prepare(spec);
+    } catch (const std::exception& ex) {
+      out.add(jobs::kind_name(spec), std::string("validation failed: ") + ex.what());
+    }
   }
-  // The one conversion of the spec: its violations, or the bound it is over, or its estimate.
-  StatusOr<jobs::PreparedRun> prepared = Status::Internal("not prepared");
-  try {
-    prepared = kind->prepare(spec);
-  } catch (const std::exception& ex) {
-    out.add(jobs::kind_name(spec), std::string("validation failed: ") + ex.what());
-    *violations = out.list();
-    return std::nullopt;
+  *violations = out.list();
+  if (prepared && !prepared->ok() && prepared->status().code != Status::Code::kResourceExhausted) {
+    std::vector<FieldViolation> by_kind = prepared->status().field_violations;
+    if (by_kind.empty()) by_kind.push_back({jobs::kind_name(spec), prepared->status().message});
+    for (const auto& v : by_kind) {
+      const bool seen = std::any_of(violations->begin(), violations->end(), [&](const FieldViolation& o) { return o.field == v.field; });
+      if (!seen) violations->push_back(v);
+    }
   }
-  if (!prepared.ok()) {
-    const Status& st = prepared.status();
-    if (st.code == Status::Code::kResourceExhausted) return ApiError::resource_exhausted(st.quota_subject, st.message, 413);
-    *violations = st.field_violations;
-    if (violations->empty()) violations->push_back({jobs::kind_name(spec), st.message});
-    return std::nullopt;
+  if (!violations->empty() || !prepared) return std::nullopt;
+  if (!prepared->ok()) {  // over a bound the job itself knows (e.g. slosh.numerics.max_steps)
+    const Status& st = prepared->status();
+    return api::limit_exceeded(st.quota_subject, st.message, Status::Exhaustion::kTooLarge);
   }
-  const jobs::ResourceEstimate& est = prepared->estimate;
+  const jobs::ResourceEstimate& est = (*prepared)->estimate;
   auto over = [](double v, double limit) { return limit > 0 && v > limit; };
   auto fmt = [](double v) { return FieldViolations::format(v); };
   if (over(est.cells, limits_.max_cells))
-    return ApiError::resource_exhausted("max_cells", "run needs " + fmt(est.cells) + " cells, over the limit of " + fmt(limits_.max_cells), 413);
+    return api::limit_exceeded("max_cells", "run needs " + fmt(est.cells) + " cells, over the limit of " + fmt(limits_.max_cells), Status::Exhaustion::kTooLarge);
   if (over(est.steps, limits_.max_steps))
-    return ApiError::resource_exhausted("max_steps", "run needs " + fmt(est.steps) + " steps, over the limit of " + fmt(limits_.max_steps), 413);
+    return api::limit_exceeded("max_steps", "run needs " + fmt(est.steps) + " steps, over the limit of " + fmt(limits_.max_steps), Status::Exhaustion::kTooLarge);
   if (over(est.samples, limits_.max_samples))
-    return ApiError::resource_exhausted("max_samples", "run would record " + fmt(est.samples) + " samples, over the limit of " + fmt(limits_.max_samples), 413);
+    return api::limit_exceeded("max_samples", "run would record " + fmt(est.samples) + " samples, over the limit of " + fmt(limits_.max_samples), Status::Exhaustion::kTooLarge);
   if (over(est.memory_bytes, limits_.max_memory_bytes))
-    return ApiError::resource_exhausted("max_memory_bytes", "run needs an estimated " + fmt(est.memory_bytes) + " bytes of memory, over the limit of " + fmt(limits_.max_memory_bytes), 413);
+    return api::limit_exceeded("max_memory_bytes", "run needs an estimated " + fmt(est.memory_bytes) + " bytes of memory, over the limit of " + fmt(limits_.max_memory_bytes), Status::Exhaustion::kTooLarge);
   const int64_t wall_ms = request.max_wall_time().seconds() * 1000 + request.max_wall_time().nanos() / 1000000;
   if (wall_ms > limits_.max_wall_time.count())
-    return ApiError::resource_exhausted("max_wall_time", "max_wall_time of " + std::to_string(wall_ms / 1000) + " s is over the server's limit of " + std::to_string(limits_.max_wall_time.count() / 1000) + " s", 413);
+    return api::limit_exceeded("max_wall_time", "max_wall_time of " + std::to_string(wall_ms / 1000) + " s is over the server's limit of " + std::to_string(limits_.max_wall_time.count() / 1000) + " s", Status::Exhaustion::kTooLarge);
   return std::nullopt;
 }
 
-ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunRequest& request) {
-  if (draining_) return ApiError::unavailable("server is shutting down; retry on another instance or later");
+void RunService::prune_request_ids_if_due() {
+  const int64_t retention_us = limits_.request_id_retention.count() * 1000;
+  if (retention_us <= 0) return;
+  const int64_t now = now_micros();
+  int64_t due = next_prune_us_.load();
+  if (now < due) return;
+  const int64_t interval = std::min<int64_t>(60'000'000, std::max<int64_t>(retention_us / 2, 100'000));
+  if (!next_prune_us_.compare_exchange_strong(due, now + interval)) return;  // another call prunes
+  // A failure leaves the ids a while longer: retention is housekeeping, not worth failing a CreateRun over.
+  (void)scoped_.base().prune_request_ids(now - retention_us);
+}
+
+StatusOr<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunRequest& request) {
+  prune_request_ids_if_due();
+  if (draining_) return api::draining("server is shutting down; retry on another instance or later");
   const Caller* caller = current_caller();
-  if (caller == nullptr && require_caller_) return ApiError::unauthenticated();
+  if (caller == nullptr && require_caller_) return api::unauthenticated();
   const std::string owner = caller ? caller->user : std::string(kLocalUser);
   fsdyn::v1::RunSpec spec = request.spec();
+  if (request.example().size() > kMaxExampleNameBytes)
+    return api::invalid_argument("example: name too long", {{"example", "must be at most " + std::to_string(kMaxExampleNameBytes) + " bytes"}});
   if (!request.example().empty()) {
-    if (request.has_spec()) return ApiError::invalid_argument("set spec or example, not both", {{"example", "must be empty when spec is set"}});
+    if (request.has_spec()) return api::invalid_argument("set spec or example, not both", {{"example", "must be empty when spec is set"}});
     const auto& all = examples::embedded_examples();
     auto it = std::find_if(all.begin(), all.end(), [&](const auto& e) { return e.name == request.example(); });
-    if (it == all.end()) return ApiError::invalid_argument("unknown example", {{"example", "no built-in example named '" + request.example() + "' (see ListExamples)"}});
+    if (it == all.end()) return api::invalid_argument("unknown example", {{"example", "no built-in example named '" + request.example() + "' (see ListExamples)"}});
     auto st = google::protobuf::util::JsonStringToMessage(std::string(it->json), &spec);
-    if (!st.ok()) return ApiError::internal("built-in example " + request.example() + " does not parse: " + std::string(st.message()));
+    if (!st.ok()) return api::internal("built-in example " + request.example() + " does not parse: " + std::string(st.message()));
   }
   std::vector<FieldViolation> violations;
   if (auto err = validate_spec(spec, &violations, request)) {
@@ -191,7 +273,7 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
     std::string msg = "the run spec has " + std::to_string(violations.size()) + " problem" + (violations.size() > 1 ? "s" : "") + ": ";
     for (size_t i = 0; i < violations.size() && i < 3; ++i) msg += (i ? "; " : "") + violations[i].field + ": " + violations[i].description;
     if (violations.size() > 3) msg += "; ...";
-    ApiError e = ApiError::invalid_argument(msg, violations);
+    Status e = api::invalid_argument(msg, violations);
     e.reason = "INVALID_SPEC";
     return e;
   }
@@ -202,6 +284,7 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
   rec.title = spec.title();
   rec.spec = spec.SerializeAsString();
   rec.request_id = request.request_id();
+  if (!rec.request_id.empty()) rec.request_hash = request_hash(spec, request);
   rec.owner = owner;
   rec.labels = {request.labels().begin(), request.labels().end()};
   rec.priority = request.priority();
@@ -220,7 +303,7 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
   const bool retry = !rec.request_id.empty() && scoped_.base().list_runs(same_request).total > 0;
   if (!retry && store_.queued_count() >= limits_.max_queued) {
     ++counters_.limit_refusals;
-    return ApiError::resource_exhausted("max_queued", "the queue holds " + std::to_string(limits_.max_queued) + " runs, its limit; retry later", 429);
+    return api::limit_exceeded("max_queued", "the queue holds " + std::to_string(limits_.max_queued) + " runs, its limit; retry later", Status::Exhaustion::kTooMany);
   }
   if (!retry && limits_.max_queued_per_user > 0) {
     storage::RunQuery mine;
@@ -230,139 +313,187 @@ ApiResult<fsdyn::v1::Run> RunService::create_run(const fsdyn::v1::CreateRunReque
     const int64_t queued = scoped_.base().list_runs(mine).total;
     if (queued >= limits_.max_queued_per_user) {
       ++counters_.limit_refusals;
-      return ApiError::resource_exhausted("max_queued_per_user",
+      return api::limit_exceeded("max_queued_per_user",
                                           "user " + owner + " has " + std::to_string(queued) +
                                               " queued runs, the limit of max_queued_per_user = " +
-                                              std::to_string(limits_.max_queued_per_user) + "; retry when some have started",
-                                          429);
+                                              std::to_string(limits_.max_queued_per_user) + "; retry when some have started", Status::Exhaustion::kTooMany);
     }
   }
   std::optional<storage::RunRecord> existing;
   auto st = store_.insert_run(rec, &existing);
   if (st.code == storage::Status::Code::kResourceExhausted)
-    return ApiError::resource_exhausted("db_max_bytes", "the database is full (its disk, or --db-max-bytes): " + st.message, 507);
-  if (st.code == storage::Status::Code::kAlreadyExists) {
-    ApiError e;
-    e.code = grpc::StatusCode::ALREADY_EXISTS;
-    e.message = st.message;
-    e.reason = "REQUEST_ID_IN_USE";
-    return e;
+    return api::limit_exceeded("db_max_bytes", "the database is full (its disk, or --db-max-bytes): " + st.message, Status::Exhaustion::kStorageFull);
+  if (st.code == storage::Status::Code::kAlreadyExists) return Status::AlreadyExists(st.message).with_reason("REQUEST_ID_IN_USE");
+  if (!st.ok()) return api::internal("could not store the run: " + st.message);
+  if (existing) {
+    // A retry is the same request again; the same request_id with another payload is a client bug that
+    // would otherwise silently get the old run (runs stored before hashes were kept have none: taken as same).
+    if (!existing->request_hash.empty() && existing->request_hash != rec.request_hash) {
+      ++counters_.runs_rejected;
+      Status e = api::invalid_argument(
+          "request_id '" + rec.request_id + "' was used for another request (run " + existing->id +
+              "); a retry must send the same spec, title, labels, priority and max_wall_time, a new request a new request_id",
+          {{"request_id", "already used by run " + existing->id + " with a different request"}});
+      e.reason = "REQUEST_ID_REUSED";
+      e.metadata["run"] = existing->id;
+      return e;
+    }
+    return to_api_run(*existing, store_.channels(existing->id));
   }
-  if (!st.ok()) return ApiError::internal("could not store the run: " + st.message);
-  if (existing) return to_api_run(*existing, store_.channels(existing->id));
   ++counters_.runs_created;
   executor_.wake();
   return to_api_run(rec, {});
 }
 
-ApiResult<fsdyn::v1::Run> RunService::get_run(const fsdyn::v1::GetRunRequest& request) { return load_run(store_, request.id()); }
+StatusOr<fsdyn::v1::Run> RunService::get_run(const fsdyn::v1::GetRunRequest& request) { return load_run(store_, request.id()); }
 
-ApiResult<fsdyn::v1::ListRunsResponse> RunService::list_runs(const fsdyn::v1::ListRunsRequest& request) {
-  if (request.page_size() < 0) return ApiError::invalid_argument("page_size must be >= 0", {{"page_size", "must be >= 0"}});
+StatusOr<fsdyn::v1::ListRunsResponse> RunService::list_runs(const fsdyn::v1::ListRunsRequest& request) {
+  if (request.page_size() < 0) return api::invalid_argument("page_size must be >= 0", {{"page_size", "must be >= 0"}});
+  FieldViolations too_long;
+  check_length("filter", request.filter(), kMaxFilterBytes, too_long);
+  check_length("order_by", request.order_by(), kMaxOrderByBytes, too_long);
+  check_length("page_token", request.page_token(), kMaxPageTokenBytes, too_long);
+  if (!too_long.empty()) return api::invalid_argument("ListRuns parameters too long", too_long.list());
   storage::RunQuery q;
   q.limit = request.page_size() == 0 ? kDefaultPageSize : std::min(request.page_size(), kMaxPageSize);
-  if (auto e = parse_run_filter(request.filter(), &q); !e.empty()) return ApiError::invalid_argument("filter: " + e, {{"filter", e}});
-  if (auto e = parse_run_order(request.order_by(), &q); !e.empty()) return ApiError::invalid_argument("order_by: " + e, {{"order_by", e}});
+  if (Status e = parse_run_filter(request.filter(), &q); !e.ok()) return e;
+  if (Status e = parse_run_order(request.order_by(), &q); !e.ok()) return e;
   const std::string query_key = request.filter() + "|" + request.order_by();
   if (!request.page_token().empty()) {
-    int64_t offset = 0;
-    if (!decode_page_token(request.page_token(), query_key, &offset))
-      return ApiError::invalid_argument("page_token is invalid or was made for another filter/order_by",
+    storage::RunCursor after;
+    if (!decode_page_token(request.page_token(), query_key, &after))
+      return api::invalid_argument("page_token is invalid or was made for another filter/order_by",
                                         {{"page_token", "invalid, or the filter or order_by changed"}});
-    q.offset = offset;
+    q.after = std::move(after);
   }
+  // One row more than the page tells whether a next page exists (keyset paging cannot compare an offset
+  // with the total, which counts the rows before the cursor too).
+  const int page_size = q.limit;
+  q.limit = page_size + 1;
   storage::RunPage page = store_.list_runs(q);
+  const bool more = static_cast<int>(page.runs.size()) > page_size;
+  if (more) page.runs.resize(static_cast<size_t>(page_size));
+  std::vector<std::string> ids;
+  for (const auto& r : page.runs) ids.push_back(r.id);
+  const auto channels = store_.channels_of(ids);  // one query for the page
+  static const std::vector<storage::ChannelRecord> kNone;
   fsdyn::v1::ListRunsResponse resp;
-  for (const auto& r : page.runs) *resp.add_runs() = to_api_run(r, store_.channels(r.id));
+  for (const auto& r : page.runs) {
+    auto it = channels.find(r.id);
+    *resp.add_runs() = to_api_run(r, it == channels.end() ? kNone : it->second);
+  }
   resp.set_total_size(static_cast<int32_t>(page.total));
-  const int64_t next = q.offset + static_cast<int64_t>(page.runs.size());
-  if (next < page.total && !page.runs.empty()) resp.set_next_page_token(encode_page_token(query_key, next));
+  if (more && !page.runs.empty()) {
+    const auto& last = page.runs.back();
+    resp.set_next_page_token(encode_page_token(query_key, storage::RunCursor{last.priority, last.create_time, last.id}));
+  }
   return resp;
 }
 
-ApiResult<fsdyn::v1::Run> RunService::cancel_run(const fsdyn::v1::CancelRunRequest& request) {
+StatusOr<fsdyn::v1::Run> RunService::cancel_run(const fsdyn::v1::CancelRunRequest& request) {
   const std::string id = run_id_of(request.id());
   storage::RunRecord after;
   auto st = store_.request_cancel(id, &after);
-  if (st.code == storage::Status::Code::kNotFound) return ApiError::not_found(id);
+  if (st.code == storage::Status::Code::kNotFound) return api::run_not_found(id);
   if (st.code == storage::Status::Code::kFailedPrecondition)
-    return ApiError::failed_precondition("run " + id + " has already ended (" + st.message + "); only QUEUED or RUNNING runs can be cancelled", "RUN_ALREADY_ENDED");
-  if (!st.ok()) return ApiError::internal(st.message);
+    return api::failed_precondition("run " + id + " has already ended (" + st.message + "); only QUEUED or RUNNING runs can be cancelled", "RUN_ALREADY_ENDED");
+  if (!st.ok()) return api::internal(st.message);
   executor_.cancel(id);
   return load_run(store_, id);
 }
 
-ApiResult<fsdyn::v1::DeleteRunResponse> RunService::delete_run(const fsdyn::v1::DeleteRunRequest& request) {
+StatusOr<fsdyn::v1::DeleteRunResponse> RunService::delete_run(const fsdyn::v1::DeleteRunRequest& request) {
   const std::string id = run_id_of(request.id());
   auto st = store_.delete_run(id);
-  if (st.code == storage::Status::Code::kNotFound) return ApiError::not_found(id);
+  if (st.code == storage::Status::Code::kNotFound) return api::run_not_found(id);
   if (st.code == storage::Status::Code::kFailedPrecondition)
-    return ApiError::failed_precondition("run " + id + " is running; cancel it first", "RUN_IS_RUNNING");
-  if (!st.ok()) return ApiError::internal(st.message);
+    return api::failed_precondition("run " + id + " is running; cancel it first", "RUN_IS_RUNNING");
+  if (!st.ok()) return api::internal(st.message);
   remove_artifact_files(executor_.artifact_dir(id));  // best effort: the run's record is gone either way
   return fsdyn::v1::DeleteRunResponse{};
 }
 
-ApiResult<fsdyn::v1::ListRunArtifactsResponse> RunService::list_run_artifacts(
+StatusOr<fsdyn::v1::ListRunArtifactsResponse> RunService::list_run_artifacts(
     const fsdyn::v1::ListRunArtifactsRequest& request) {
   const std::string id = run_id_of(request.id());
-  if (!store_.get_run(id)) return ApiError::not_found(id);
+  if (auto bad = check_id(id)) return *bad;
+  if (auto rec = store_.get_run(id); !rec) return run_lookup_error(rec.status(), id);
   return list_artifact_files(executor_.artifact_dir(id));
 }
 
-ApiResult<fsdyn::v1::RunArtifact> RunService::read_run_artifact(const fsdyn::v1::ReadRunArtifactRequest& request) {
+StatusOr<fsdyn::v1::RunArtifact> RunService::read_run_artifact(const fsdyn::v1::ReadRunArtifactRequest& request) {
   const std::string id = run_id_of(request.id());
-  if (!store_.get_run(id)) return ApiError::not_found(id);
+  if (auto bad = check_id(id)) return *bad;
+  if (auto rec = store_.get_run(id); !rec) return run_lookup_error(rec.status(), id);
   return read_artifact_file(executor_.artifact_dir(id), request.name(), limits_.max_artifact_bytes);
 }
 
-ApiResult<fsdyn::v1::Run> RunService::wait_run(const fsdyn::v1::WaitRunRequest& request, std::chrono::steady_clock::time_point deadline) {
+StatusOr<fsdyn::v1::Run> RunService::wait_run(const fsdyn::v1::WaitRunRequest& request, std::chrono::steady_clock::time_point deadline) {
   const std::string id = run_id_of(request.id());
   auto timeout = std::chrono::seconds(request.timeout().seconds()) + std::chrono::nanoseconds(request.timeout().nanos());
-  if (timeout < std::chrono::nanoseconds(0)) return ApiError::invalid_argument("timeout must be >= 0", {{"timeout", "must be >= 0"}});
+  if (timeout < std::chrono::nanoseconds(0)) return api::invalid_argument("timeout must be >= 0", {{"timeout", "must be >= 0"}});
   if (timeout > std::chrono::minutes(10)) timeout = std::chrono::minutes(10);
   const auto until = std::min(deadline, std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(timeout));
   while (true) {
     auto rec = store_.get_run(id);
-    if (!rec) return ApiError::not_found(id);
+    if (!rec) return run_lookup_error(rec.status(), id);
     if (storage::is_terminal(rec->state) || std::chrono::steady_clock::now() >= until || draining_)
       return to_api_run(*rec, store_.channels(id));
     store_.wait_for_change(id, INT64_MAX, std::min(until, std::chrono::steady_clock::now() + std::chrono::milliseconds(500)));
   }
 }
 
-std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunResultsRequest& request,
+std::optional<Status> RunService::stream_results(const fsdyn::v1::StreamRunResultsRequest& request,
                                                    const std::function<bool(const fsdyn::v1::ResultChunk&)>& emit,
                                                    const std::function<bool()>& cancelled,
                                                    std::shared_ptr<StreamLease> lease) {
   const std::string id = run_id_of(request.id());
+  if (auto bad = check_id(id)) return *bad;
+  if (auto bad = check_channel_names(request.channels()); !bad.empty()) return api::invalid_argument("bad channel names", bad);
   auto rec = store_.get_run(id);
-  if (!rec) return ApiError::not_found(id);
+  if (!rec) return run_lookup_error(rec.status(), id);
   if (!lease) {
     auto taken = acquire_stream_lease();
-    if (!taken.ok()) return taken.error();
+    if (!taken.ok()) return taken.status();
     lease = std::move(taken.value());
   }
-  if (request.after_seq() < 0) return ApiError::invalid_argument("after_seq must be >= 0", {{"after_seq", "must be >= 0"}});
+  if (request.after_seq() < 0) return api::invalid_argument("after_seq must be >= 0", {{"after_seq", "must be >= 0"}});
   int64_t seq = request.after_seq();
   std::vector<storage::ChannelRecord> channels;
   std::vector<int> filter;
   bool filter_resolved = request.channels().empty();
-  auto resolve = [&]() -> std::optional<ApiError> {
+  auto resolve = [&]() -> std::optional<Status> {
     channels = store_.channels(id);
     if (filter_resolved || channels.empty()) return std::nullopt;
     auto bad = channel_indexes(channels, request.channels(), &filter);
-    if (!bad.empty()) return ApiError::invalid_argument("unknown channel", bad);
+    if (!bad.empty()) return api::invalid_argument("unknown channel", bad);
     filter_resolved = true;
     return std::nullopt;
   };
   if (auto e = resolve()) return e;
   auto last_sent = std::chrono::steady_clock::now();
+  // Progress goes out at least every kProgressInterval while the run is live, whether or not chunks flow:
+  // a run that records steadily never leaves the stream idle long enough for a heartbeat, and a watcher's
+  // bar would never move (issue 14 part 5).
+  constexpr auto kProgressInterval = std::chrono::milliseconds(500);
+  auto last_progress = std::chrono::steady_clock::time_point{};
+  int64_t last_progress_update = -1;
+  auto progress_message = [&](const storage::RunRecord& run) {
+    fsdyn::v1::ResultChunk beat;
+    beat.set_seq(seq);
+    auto* p = beat.mutable_progress();
+    p->set_sim_time(run.progress.sim_time);
+    p->set_fraction(run.progress.fraction);
+    p->set_step(run.progress.step);
+    if (run.progress.eta_seconds >= 0) p->mutable_eta()->set_seconds(static_cast<int64_t>(run.progress.eta_seconds));
+    return beat;
+  };
   while (!cancelled()) {
     // Read the run before its chunks: if it was terminal then, every chunk was already committed, and an
     // empty read means there is nothing more to send up to pre->last_seq.
     auto pre = store_.get_run(id);
-    if (!pre) return std::nullopt;  // deleted while streaming
+    if (!pre && pre.status().code == storage::Status::Code::kNotFound) return std::nullopt;  // deleted while streaming
+    if (!pre) return run_lookup_error(pre.status(), id);
     if (channels.empty() || !filter_resolved) {
       if (auto e = resolve()) return e;
     }
@@ -382,7 +513,16 @@ std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunRes
         seq = c.seq;
         last_sent = std::chrono::steady_clock::now();
       }
-      if (!chunks.empty()) continue;
+      if (!chunks.empty()) {
+        const auto now = std::chrono::steady_clock::now();
+        if (!storage::is_terminal(pre->state) && pre->progress.update_time != last_progress_update &&
+            now - last_progress >= kProgressInterval) {
+          if (!emit(progress_message(*pre))) return std::nullopt;
+          last_progress = last_sent = now;
+          last_progress_update = pre->progress.update_time;
+        }
+        continue;
+      }
       seq = std::max(seq, pre->last_seq);  // chunks up to there exist but are filtered out
     }
     if (storage::is_terminal(pre->state) && pre->last_seq <= seq) {
@@ -393,30 +533,28 @@ std::optional<ApiError> RunService::stream_results(const fsdyn::v1::StreamRunRes
       return std::nullopt;
     }
     if (draining_) return std::nullopt;
-    if (std::chrono::steady_clock::now() - last_sent >= std::chrono::milliseconds(900)) {
-      fsdyn::v1::ResultChunk beat;
-      beat.set_seq(seq);
-      auto* p = beat.mutable_progress();
-      p->set_sim_time(pre->progress.sim_time);
-      p->set_fraction(pre->progress.fraction);
-      p->set_step(pre->progress.step);
-      if (pre->progress.eta_seconds >= 0) p->mutable_eta()->set_seconds(static_cast<int64_t>(pre->progress.eta_seconds));
-      if (!emit(beat)) return std::nullopt;
-      last_sent = std::chrono::steady_clock::now();
+    const auto now = std::chrono::steady_clock::now();
+    const bool progress_due = pre->progress.update_time != last_progress_update && now - last_progress >= kProgressInterval;
+    if (progress_due || now - last_sent >= std::chrono::milliseconds(900)) {
+      if (!emit(progress_message(*pre))) return std::nullopt;
+      last_progress = last_sent = now;
+      last_progress_update = pre->progress.update_time;
     }
     store_.wait_for_change(id, seq, std::chrono::steady_clock::now() + std::chrono::milliseconds(250));
   }
   return std::nullopt;
 }
 
-ApiResult<fsdyn::v1::TimeHistory> RunService::read_time_history(const fsdyn::v1::ReadTimeHistoryRequest& request) {
+StatusOr<fsdyn::v1::TimeHistory> RunService::read_time_history(const fsdyn::v1::ReadTimeHistoryRequest& request) {
   const std::string id = run_id_of(request.id());
+  if (auto bad = check_id(id)) return *bad;
+  if (auto bad = check_channel_names(request.channels()); !bad.empty()) return api::invalid_argument("bad channel names", bad);
   auto rec = store_.get_run(id);
-  if (!rec) return ApiError::not_found(id);
-  if (request.max_points() < 0) return ApiError::invalid_argument("max_points must be >= 0", {{"max_points", "must be >= 0"}});
+  if (!rec) return run_lookup_error(rec.status(), id);
+  if (request.max_points() < 0) return api::invalid_argument("max_points must be >= 0", {{"max_points", "must be >= 0"}});
   const double t0 = request.has_t0() ? request.t0() : -std::numeric_limits<double>::infinity();
   const double t1 = request.has_t1() ? request.t1() : std::numeric_limits<double>::infinity();
-  if (t0 > t1) return ApiError::invalid_argument("t0 must be <= t1", {{"t0", "must be <= t1"}});
+  if (t0 > t1) return api::invalid_argument("t0 must be <= t1", {{"t0", "must be <= t1"}});
   const auto channels = store_.channels(id);
   std::vector<int> wanted;
   std::vector<FieldViolation> bad;
@@ -425,14 +563,14 @@ ApiResult<fsdyn::v1::TimeHistory> RunService::read_time_history(const fsdyn::v1:
   } else {
     bad = channel_indexes(channels, request.channels(), &wanted);
   }
-  if (!bad.empty()) return ApiError::invalid_argument("unknown channel", bad);
+  if (!bad.empty()) return api::invalid_argument("unknown channel", bad);
   fsdyn::v1::TimeHistory out;
   out.set_run_id(id);
   int64_t total = 0;
   for (int idx : wanted) {
     std::vector<double> t, v;
     auto st = store_.read_series(id, idx, t0, t1, &t, &v);
-    if (!st.ok()) return st.code == storage::Status::Code::kDataLoss ? ApiError::data_loss(st.message) : ApiError::internal(st.message);
+    if (!st.ok()) return st.code == storage::Status::Code::kDataLoss ? api::data_loss(st.message) : api::internal(st.message);
     auto* s = out.add_series();
     s->set_channel(channels[idx].name);
     s->set_unit(channels[idx].unit);
@@ -440,14 +578,14 @@ ApiResult<fsdyn::v1::TimeHistory> RunService::read_time_history(const fsdyn::v1:
     if (request.max_points() > 0) s->set_decimated(decimate_min_max(&t, &v, static_cast<size_t>(request.max_points())));
     total += static_cast<int64_t>(t.size());
     if (total > limits_.max_history_points)
-      return ApiError::resource_exhausted("max_history_points", "response would hold more than " + std::to_string(limits_.max_history_points) + " samples; narrow the time range, pick channels, or set max_points", 413);
+      return api::limit_exceeded("max_history_points", "response would hold more than " + std::to_string(limits_.max_history_points) + " samples; narrow the time range, pick channels, or set max_points", Status::Exhaustion::kTooLarge);
     s->mutable_t()->Assign(t.begin(), t.end());
     s->mutable_values()->Assign(v.begin(), v.end());
   }
   return out;
 }
 
-ApiResult<fsdyn::v1::ListExamplesResponse> RunService::list_examples(const fsdyn::v1::ListExamplesRequest&) {
+StatusOr<fsdyn::v1::ListExamplesResponse> RunService::list_examples(const fsdyn::v1::ListExamplesRequest&) {
   fsdyn::v1::ListExamplesResponse resp;
   for (const auto& e : examples::embedded_examples()) {
     fsdyn::v1::RunSpec spec;
@@ -461,22 +599,18 @@ ApiResult<fsdyn::v1::ListExamplesResponse> RunService::list_examples(const fsdyn
   return resp;
 }
 
-ApiResult<fsdyn::v1::RigStabilityReport> RunService::analyze_rig_stability(const fsdyn::v1::AnalyzeRigStabilityRequest& request) {
+StatusOr<fsdyn::v1::RigStabilityReport> RunService::analyze_rig_stability(const fsdyn::v1::AnalyzeRigStabilityRequest& request) {
 #ifdef FSDYN_HAVE_RIG
   FieldViolations pre("rig");
   check_all_numbers_finite(request.rig(), pre);
-  if (!pre.empty()) return ApiError::invalid_argument("the rig spec has non-finite numbers", pre.list());
+  if (!pre.empty()) return api::invalid_argument("the rig spec has non-finite numbers", pre.list());
   fsdyn::v1::RigStabilityReport report;
   FieldViolations v = jobs::analyze_rig_stability(request.rig(), &report);
-  if (!v.empty()) return ApiError::invalid_argument("the rig spec is invalid", v.list());
+  if (!v.empty()) return api::invalid_argument("the rig spec is invalid", v.list());
   return report;
 #else
   (void)request;
-  ApiError e;
-  e.code = grpc::StatusCode::UNIMPLEMENTED;
-  e.message = "this server was built without the rig solver";
-  e.reason = "KIND_NOT_BUILT";
-  return e;
+  return Status::Unimplemented("this server was built without the rig solver").with_reason("KIND_NOT_BUILT");
 #endif
 }
 

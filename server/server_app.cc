@@ -9,6 +9,7 @@
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
 
+#include "server/database_lock.h"
 #include "server/grpc_service.h"
 #include "server/log.h"
 #include "server/token_file.h"
@@ -21,6 +22,12 @@ ServerApp::ServerApp(ServerConfig config) : config_(std::move(config)) {}
 ServerApp::~ServerApp() { shutdown(); }
 
 namespace {
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& l : lines) out += (out.empty() ? "" : "\n") + l;
+  return out;
+}
+
 std::string read_file(const std::string& path, bool* ok) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
@@ -38,7 +45,7 @@ std::string redact_password(const std::string& url) {
 }
 }  // namespace
 
-bool ServerApp::start(std::string* error) {
+Status ServerApp::start() {
   auto tokens = std::make_shared<TokenTable>();
   tokens->add_admin_token(config_.token);
   if (!config_.token_file.empty()) {
@@ -46,22 +53,29 @@ bool ServerApp::start(std::string* error) {
     tokens->load_file(config_.token_file, &errors, &warnings);
     for (const auto& w : warnings) log_event(LogLevel::kWarn, "token_file_permissions", {{"warning", w}});
     if (!errors.empty()) {
-      *error = "";
-      for (const auto& e : errors) *error += (error->empty() ? "" : "\n") + e;
-      return false;
+      return Status::FailedPrecondition(join_lines(errors));
     }
+  }
+  if (!config_.cert_users.empty()) {
+    if (config_.tls_client_ca.empty()) {
+      return Status::FailedPrecondition("--cert-users needs --tls-client-ca (only a certificate that TLS verified may name a user)");
+    }
+    CertUserTable users;
+    std::vector<std::string> errors;
+    if (!users.load_file(config_.cert_users, &errors)) {
+      return Status::FailedPrecondition(join_lines(errors));
+    }
+    tokens->set_cert_users(std::move(users));
   }
   if (!config_.token.empty() && config_.token.size() < 16)
     log_event(LogLevel::kWarn, "weak_token", {{"warning", "--token is shorter than 16 characters: easy to guess"}});
   const bool auth = !tokens->empty();
   const bool tls = !config_.tls_cert.empty() || !config_.tls_key.empty();
   if (tls && (config_.tls_cert.empty() || config_.tls_key.empty())) {
-    *error = "TLS needs both --tls-cert and --tls-key";
-    return false;
+    return Status::FailedPrecondition("TLS needs both --tls-cert and --tls-key");
   }
   if (!config_.tls_client_ca.empty() && !tls) {
-    *error = "--tls-client-ca needs --tls-cert and --tls-key (client certificates are checked by TLS)";
-    return false;
+    return Status::FailedPrecondition("--tls-client-ca needs --tls-cert and --tls-key (client certificates are checked by TLS)");
   }
   if (auth && !tls && config_.host != "127.0.0.1" && config_.host != "localhost" && config_.host != "::1")
     log_event(LogLevel::kWarn, "tokens_in_clear",
@@ -75,9 +89,8 @@ bool ServerApp::start(std::string* error) {
     grpc::SslServerCredentialsOptions::PemKeyCertPair pair{read_file(config_.tls_key, &ok_key), read_file(config_.tls_cert, &ok_cert)};
     if (!config_.tls_client_ca.empty()) so.pem_root_certs = read_file(config_.tls_client_ca, &ok_ca);
     if (!ok_cert || !ok_key || !ok_ca || pair.cert_chain.empty() || pair.private_key.empty()) {
-      *error = "cannot read the TLS files (--tls-cert " + config_.tls_cert + ", --tls-key " + config_.tls_key +
-               (config_.tls_client_ca.empty() ? "" : ", --tls-client-ca " + config_.tls_client_ca) + ")";
-      return false;
+      return Status::FailedPrecondition("cannot read the TLS files (--tls-cert " + config_.tls_cert + ", --tls-key " + config_.tls_key +
+               (config_.tls_client_ca.empty() ? "" : ", --tls-client-ca " + config_.tls_client_ca) + ")");
     }
     so.pem_key_cert_pairs.push_back(std::move(pair));
     creds = grpc::SslServerCredentials(so);
@@ -90,16 +103,23 @@ bool ServerApp::start(std::string* error) {
   if (config_.db_path.empty()) {
     config_.db_path = storage::default_database_path(&st);
     if (!st.ok()) {
-      *error = st.message;
-      return false;
+      return st;
     }
+  }
+  // One server per SQLite database (server/database_lock.h): taken before the store is opened, since opening
+  // it requeues the runs it finds RUNNING, and those would be a live server's. A PostgreSQL store is shared
+  // by several front-ends on purpose (runs are fenced by leases there), so it takes no lock.
+  const bool sqlite_url = by_url && config_.store_url.rfind("sqlite:", 0) == 0;
+  if (!by_url || sqlite_url) {
+    auto lock = DatabaseLock::acquire(sqlite_url ? config_.store_url.substr(7) : config_.db_path);
+    if (!lock) return lock.status();
+    db_lock_ = std::move(*lock);
   }
   storage::StoreOptions so;
   so.max_bytes = config_.db_max_bytes;
   store_ = by_url ? storage::Store::open_url(config_.store_url, so, &st) : storage::Store::open(config_.db_path, so, &st);
   if (!store_) {
-    *error = "cannot open " + (by_url ? "store " + redact_password(config_.store_url) : "database " + config_.db_path) + ": " + st.message;
-    return false;
+    return Status(st.code, "cannot open " + (by_url ? "store " + redact_password(config_.store_url) : "database " + config_.db_path) + ": " + st.message);
   }
   std::vector<std::string> cancelled_at_start;
   for (const auto& id : store_->requeue_interrupted_runs(&cancelled_at_start))
@@ -123,8 +143,7 @@ bool ServerApp::start(std::string* error) {
   } else if (config_.executor == "local") {
     executor_ = std::make_unique<LocalExecutor>(*store_, eo);
   } else {
-    *error = "--executor must be local or slurm, got '" + config_.executor + "'";
-    return false;
+    return Status::InvalidArgument("--executor must be local or slurm, got '" + config_.executor + "'");
   }
   // A cancel made through another front-end (or a lost lease) reaches this one's worker via the store.
   store_->set_stop_listener([exec = executor_.get()](const std::string& id) { exec->cancel(id); });
@@ -138,13 +157,16 @@ bool ServerApp::start(std::string* error) {
   builder.SetMaxSendMessageSize(-1);  // ReadTimeHistory answers may exceed 4 MiB; bounded by max_history_points
   builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
   builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
+  // gRPC sets SO_REUSEPORT by default: a second server on a taken port would then listen too and take half
+  // the calls. Without it, binding a taken port fails and start() says so.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   grpc_services_.push_back(std::make_unique<GrpcRunsService>(*service_, tokens));
   grpc_services_.push_back(std::make_unique<GrpcAnalysisService>(*service_, tokens));
   for (auto& s : grpc_services_) builder.RegisterService(s.get());
   grpc_server_ = builder.BuildAndStart();
   if (!grpc_server_ || grpc_port_ <= 0) {
-    *error = "cannot listen for gRPC on " + config_.host + ":" + std::to_string(config_.grpc_port);
-    return false;
+    return Status::FailedPrecondition("cannot listen for gRPC on " + config_.host + ":" + std::to_string(config_.grpc_port) +
+             " (--grpc-port " + std::to_string(config_.grpc_port) + " is in use by another process, or the address is not this machine's)");
   }
   // Health by service name as well as for the whole server ("") (grpc doc/health-checking.md).
   for (const char* name : {"fsdyn.v1.Runs", "fsdyn.v1.Analysis"}) grpc_server_->GetHealthCheckService()->SetServingStatus(name, true);
@@ -158,11 +180,11 @@ bool ServerApp::start(std::string* error) {
     ho.tls_key = config_.tls_key;
     ho.tls_client_ca = config_.tls_client_ca;
     http_ = std::make_unique<HttpGateway>(*service_, *executor_, ho);
-    if (!http_->valid(error)) return false;
+    if (Status valid = http_->valid(); !valid.ok()) return valid;
     http_port_ = http_->bind();
     if (http_port_ <= 0) {
-      *error = "cannot listen for HTTP on " + config_.host + ":" + std::to_string(config_.http_port);
-      return false;
+      return Status::FailedPrecondition("cannot listen for HTTP on " + config_.host + ":" + std::to_string(config_.http_port) +
+               " (--http-port " + std::to_string(config_.http_port) + " is in use by another process, or the address is not this machine's)");
     }
     http_->start();
   }
@@ -172,7 +194,7 @@ bool ServerApp::start(std::string* error) {
             {{"db", by_url ? redact_password(config_.store_url) : config_.db_path}, {"grpc_port", grpc_port_}, {"http_port", http_port_}, {"workers", eo.workers}, {"executor", config_.executor},
              {"auth", auth ? "tokens" : "off"}, {"users", static_cast<int64_t>(tokens->size())},
              {"tls", tls ? (config_.tls_client_ca.empty() ? "on" : "mtls") : "off"}});
-  return true;
+  return Status::Ok();
 }
 
 void ServerApp::shutdown() {
@@ -185,6 +207,7 @@ void ServerApp::shutdown() {
   if (grpc_server_) grpc_server_->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
   if (http_) http_->stop();
   if (store_) store_->close();
+  db_lock_.reset();  // after the store is closed: the next owner finds every write committed
   log_event(LogLevel::kInfo, "server_stopped");
 }
 

@@ -19,6 +19,8 @@ class Service;
 
 namespace fsdyn::server {
 
+class DatabaseLock;
+
 struct ServerConfig {
   std::string db_path;          // empty = storage::default_database_path()
   std::string store_url;        // when set, the store instead of db_path: postgresql://... (storage::Store::open_url)
@@ -30,6 +32,7 @@ struct ServerConfig {
   std::string token_file;       // "token user role" lines (server/token_file.h); empty = none
   std::string tls_cert, tls_key;  // PEM files: TLS on both ports when set
   std::string tls_client_ca;    // PEM file: client certificates signed by it are required (mTLS)
+  std::string cert_users;       // "common-name user role" lines (server/cert_users.h): mTLS certificates as users
   int64_t db_max_bytes = 0;     // size cap of the database file (0 = the disk's size)
   std::string artifact_dir;     // field files of runs; empty = next to the database
   ServerLimits limits;
@@ -45,9 +48,10 @@ class ServerApp {
   ~ServerApp();
 
   // Loads the tokens, opens the store, requeues interrupted runs, starts workers and both transports. On
-  // failure returns false with *error set (every token-file problem, one a line). Warnings (e.g. a token file
+  // failure returns why (FailedPrecondition: bad flags or files, every token-file problem one a line, the
+  // database owned by another server, a port in use; or the store's own Status). Warnings (e.g. a token file
   // others may read) are logged.
-  bool start(std::string* error);
+  Status start();
   int grpc_port() const { return grpc_port_; }
   int http_port() const { return http_port_; }
 
@@ -57,6 +61,7 @@ class ServerApp {
 
  private:
   ServerConfig config_;
+  std::unique_ptr<DatabaseLock> db_lock_;  // held from before the store opens until after it closes
   std::unique_ptr<storage::Store> store_;
   std::unique_ptr<Executor> executor_;
   std::unique_ptr<RunService> service_;

@@ -42,6 +42,17 @@ Status Store::requeue_batch_run(const std::string&, bool, const std::string&) { 
 Status Store::put_sweep_point(const std::string&, int64_t, const std::string&, int64_t*) { return no_batch(); }
 std::vector<std::pair<int64_t, std::string>> Store::sweep_points(const std::string&) { return {}; }
 
+StatusOr<int64_t> Store::prune_request_ids(Micros) {
+  return Status::Unimplemented("this store does not expire request ids");
+}
+
+std::map<std::string, std::vector<ChannelRecord>> Store::channels_of(const std::vector<std::string>& ids) {
+  std::map<std::string, std::vector<ChannelRecord>> out;
+  for (const auto& id : ids)
+    if (auto c = channels(id); !c.empty()) out[id] = std::move(c);
+  return out;
+}
+
 std::unique_ptr<Store> Store::open(const std::string& path, const StoreOptions& options, Status* status) {
   return detail::SqliteStore::open(path, options, status);
 }
