@@ -49,6 +49,11 @@ class PgParams {
   PgParams& bytes(const void* data, size_t n);  // not copied: must outlive the call
   PgParams& bytes(std::string_view v) { return bytes(v.data(), v.size()); }
   PgParams& null();
+  // Appends o's parameters after these (text and numbers are copied; bytes still point at their data).
+  PgParams& append(const PgParams& o) {
+    entries_.insert(entries_.end(), o.entries_.begin(), o.entries_.end());
+    return *this;
+  }
   int size() const { return static_cast<int>(entries_.size()); }
 
  private:

@@ -219,6 +219,27 @@ RunPage PgStore::list_runs(const RunQuery& q) {
   if (q.order == RunQuery::Order::kCreateTimeAsc) order = " ORDER BY create_time ASC, id COLLATE \"C\" ASC";
   if (q.order == RunQuery::Order::kPriorityDesc) order = " ORDER BY priority DESC, create_time ASC, id COLLATE \"C\" ASC";
 
+  // Keyset paging (store.h RunCursor): the rows strictly after the cursor in `order`; its parameters follow
+  // the filter's, so the count (filter only) and the page share the numbering.
+  std::string after;
+  PgParams after_params;
+  if (q.after) {
+    const RunCursor& cur = *q.after;
+    const std::string id_c = " COLLATE \"C\"";
+    if (q.order == RunQuery::Order::kPriorityDesc) {
+      const std::string p1 = next(), p2 = next(), t1 = next(), t2 = next(), i1 = next();
+      after = " AND (priority < " + p1 + "::integer OR (priority = " + p2 + "::integer AND (create_time > " + t1 +
+              "::bigint OR (create_time = " + t2 + "::bigint AND id" + id_c + " > " + i1 + "))))";
+      after_params.i64(cur.priority).i64(cur.priority).i64(cur.create_time).i64(cur.create_time).text(cur.id);
+    } else {
+      const char* cmp = q.order == RunQuery::Order::kCreateTimeDesc ? " < " : " > ";
+      const std::string t1 = next(), t2 = next(), i1 = next();
+      after = " AND (create_time" + std::string(cmp) + t1 + "::bigint OR (create_time = " + t2 + "::bigint AND id" +
+              id_c + cmp + i1 + "))";
+      after_params.i64(cur.create_time).i64(cur.create_time).text(cur.id);
+    }
+  }
+
   RunPage page;
   try {
     auto c = pool_.lease();
@@ -227,9 +248,10 @@ RunPage PgStore::list_runs(const RunQuery& q) {
     page.total = c->exec_once("SELECT count(*) FROM runs" + where, params).i64(0, 0);
     if (q.limit > 0) {
       PgParams page_params = params;
+      page_params.append(after_params);
       const std::string lim = next(), off = next();
       page_params.i64(q.limit).i64(std::max<int64_t>(0, q.offset));
-      PgResult rows = c->exec_once(std::string("SELECT ") + kRunColumns + " FROM runs" + where + order + " LIMIT " +
+      PgResult rows = c->exec_once(std::string("SELECT ") + kRunColumns + " FROM runs" + where + after + order + " LIMIT " +
                                        lim + "::bigint OFFSET " + off + "::bigint",
                                    page_params);
       for (int i = 0; i < rows.rows(); ++i) page.runs.push_back(read_pg_run(rows, i));
