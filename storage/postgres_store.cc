@@ -232,10 +232,10 @@ RunPage PgStore::list_runs(const RunQuery& q) {
               "::bigint OR (create_time = " + t2 + "::bigint AND id" + id_c + " > " + i1 + "))))";
       after_params.i64(cur.priority).i64(cur.priority).i64(cur.create_time).i64(cur.create_time).text(cur.id);
     } else {
-      const char* cmp = q.order == RunQuery::Order::kCreateTimeDesc ? " < " : " > ";
+      const std::string cmp = q.order == RunQuery::Order::kCreateTimeDesc ? " < " : " > ";
       const std::string t1 = next(), t2 = next(), i1 = next();
-      after = " AND (create_time" + std::string(cmp) + t1 + "::bigint OR (create_time = " + t2 + "::bigint AND id" +
-              id_c + cmp + i1 + "))";
+      after.append(" AND (create_time").append(cmp).append(t1).append("::bigint OR (create_time = ").append(t2);
+      after.append("::bigint AND id").append(id_c).append(cmp).append(i1).append("))");
       after_params.i64(cur.create_time).i64(cur.create_time).text(cur.id);
     }
   }
