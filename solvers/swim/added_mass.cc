@@ -81,32 +81,32 @@ MatX element_boundary_data(const PanelBody& body, bool flux_balance) {
 }
 
 ElementAddedMass element_added_mass(const PanelBody& body, double rho_f, const std::vector<ShapeDirection>& dirs,
-                                    bool flux_balance) {
+                                    bool flux_balance, bool form_matrices) {
   const PanelSystem sys(body, !dirs.empty());
   const MatX raw = raw_data(body, sys.normal(), sys.control());
   MatX b = raw;
   if (flux_balance) balance(body, sys.length(), b);
-  const MatX s = sys.solve(b);
-  const MatX psi = sys.cpot() * s;
-  const MatX lb = sys.length().asDiagonal() * b;
+  MatX s = sys.solve(b);
+  MatX psi = sys.cpot() * s;
+  MatX lb = sys.length().asDiagonal() * b;
   const MatX mm_raw = -rho_f * psi.transpose() * lb;
   ElementAddedMass out;
   const double scale = mm_raw.cwiseAbs().maxCoeff();
   out.raw_asymmetry = scale > 0 ? (mm_raw - mm_raw.transpose()).cwiseAbs().maxCoeff() / scale : 0.0;
   out.mm = 0.5 * (mm_raw + mm_raw.transpose());
   if (dirs.empty()) return out;
-  const MatX y = sys.solve_transposed(sys.cpot().transpose() * lb);
+  MatX y = sys.solve_transposed(sys.cpot().transpose() * lb);
   const int p = sys.size();
-  out.dmm.reserve(dirs.size());
+  out.derivative = AddedMassDerivative(rho_f, std::move(s), std::move(y), std::move(psi), std::move(lb));
   for (const ShapeDirection& dir : dirs) {
-    const PanelSystem::Derivative dp = sys.derivative(dir.dnodes, dir.panel_motion);
+    PanelSystem::Derivative dp = sys.derivative(dir.dnodes, dir.panel_motion, dir.panel_motion.empty() ? nullptr : &dir.pivot);
     const MatX db = data_derivative(body, sys, dp, dir, raw, flux_balance);
-    // Panels [0, f) do not move, panels [a, p) rotate rigidly (their mutual influences are invariant); only
-    // [f, a) deform or carry changing data (panels sorted by owner, see build_outline). Then
-    //   dMM = -rho_f [ S^T W + dB^T Y + Psi^T (dL B + L dB) ],  W = dCpot^T L B - dAnm^T Y,
-    // with dB, dL zero outside [f, a) and dCpot, dAnm zero on the fixed-fixed and rigid-rigid blocks.
-    // The balanced data of every panel of an element with a deforming panel change (the element's mean
-    // flux changes), so the middle range is widened to whole elements.
+    // Panels [0, f) do not move, panels [a, p) rotate rigidly; only [f, a) deform or carry changing data
+    // (panels sorted by owner, see build_outline), so dB and dL vanish outside [f, a). dCpot and dAnm are
+    // exactly zero on the fixed-fixed and rigid-rigid blocks (PanelSystem::derivative), so the full
+    // matrix-vector products of AddedMassDerivative::apply() add only zeros there. The balanced data of
+    // every panel of an element with a deforming panel change (the element's mean flux changes), so the
+    // middle range is widened to whole elements.
     int f = 0, a = p;
     if (!dir.panel_motion.empty()) {
       while (f < p && dir.panel_motion[f] == 0) ++f;
@@ -117,24 +117,16 @@ ElementAddedMass element_added_mass(const PanelBody& body, double rho_f, const s
         while (a < p && body.panels[a].owner == last_owner) ++a;
       }
     }
-    const int k2 = static_cast<int>(b.cols());
-    MatX w(p, k2);
-    // Columns [0, f): rows [f, p) only.
-    w.topRows(f) = dp.dcpot.block(f, 0, p - f, f).transpose() * lb.bottomRows(p - f) -
-                   dp.danm.block(f, 0, p - f, f).transpose() * y.bottomRows(p - f);
-    // Columns [f, a): all rows.
-    w.middleRows(f, a - f) = dp.dcpot.middleCols(f, a - f).transpose() * lb -
-                             dp.danm.middleCols(f, a - f).transpose() * y;
-    // Columns [a, p): rows [0, a) only.
-    w.bottomRows(p - a) = dp.dcpot.block(0, a, a, p - a).transpose() * lb.topRows(a) -
-                          dp.danm.block(0, a, a, p - a).transpose() * y.topRows(a);
-    const MatX ldb = dp.dlength.segment(f, a - f).asDiagonal() * b.middleRows(f, a - f) +
-                     sys.length().segment(f, a - f).asDiagonal() * db.middleRows(f, a - f);
-    MatX d = s.transpose() * w + db.middleRows(f, a - f).transpose() * y.middleRows(f, a - f) +
-             psi.middleRows(f, a - f).transpose() * ldb;
-    d *= -rho_f;
-    out.dmm.push_back(0.5 * (d + d.transpose()));
+    AddedMassDerivative::Direction d;
+    d.danm = std::move(dp.danm);
+    d.dcpot = std::move(dp.dcpot);
+    d.first = f;
+    d.db = db.middleRows(f, a - f);
+    d.g = dp.dlength.segment(f, a - f).asDiagonal() * b.middleRows(f, a - f) +
+          sys.length().segment(f, a - f).asDiagonal() * d.db;
+    out.derivative.add(std::move(d));
   }
+  if (form_matrices) out.dmm = out.derivative.form();
   return out;
 }
 

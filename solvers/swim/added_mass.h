@@ -10,20 +10,23 @@
 
 #include <vector>
 
+#include "solvers/swim/added_mass_derivative.h"
 #include "solvers/swim/panel.h"
 
 namespace fsdyn::swim {
 
 struct ElementAddedMass {
   MatX mm;                 // 2N x 2N, symmetrised
-  std::vector<MatX> dmm;   // dMM/dpsi_j, j = 0..N-2 (empty unless requested)
+  std::vector<MatX> dmm;   // dMM/dpsi_j, j = 0..N-2 (empty unless requested with form_matrices)
+  AddedMassDerivative derivative;  // the same as an operator (empty unless dirs were given)
   double raw_asymmetry = 0;  // max|MM - MM^T| / max|MM| before symmetrisation (spec 5.5)
 };
 
-// MM of `body`; with `dirs` (one per joint, from outline_shape_directions) also dMM/dpsi_j.
+// MM of `body`; with `dirs` (one per joint, from outline_shape_directions) also dMM/dpsi_j, as the operator
+// `derivative` and, with form_matrices, as dense matrices `dmm` (the integrator needs only the operator).
 // flux_balance: subtract the per-element length-weighted mean of the data (spec 6.4); on by default.
 ElementAddedMass element_added_mass(const PanelBody& body, double rho_f, const std::vector<ShapeDirection>& dirs,
-                                    bool flux_balance = true);
+                                    bool flux_balance = true, bool form_matrices = true);
 
 // Boundary data B (P x 2N) of the 2N unit problems of `body` (before or after balancing), for tests.
 MatX element_boundary_data(const PanelBody& body, bool flux_balance);

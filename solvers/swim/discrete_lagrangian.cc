@@ -91,7 +91,7 @@ VecX DiscreteLagrangian::d2(const FrozenMetric& fa, const VecX& b) const {
   return out;
 }
 
-VecX DiscreteLagrangian::d1(const FrozenMetric& fa, const VecX& b) const {
+VecX DiscreteLagrangian::d1(const FrozenMetric& fa, const VecX& b, MatX* dmm_eta) const {
   const int n = model_.chain.n_elements();
   const Increments inc = increments(fa, b);
   const VecX g = fa.mm * inc.eta;
@@ -105,16 +105,20 @@ VecX DiscreteLagrangian::d1(const FrozenMetric& fa, const VecX& b) const {
   }
   out /= dt_;
   // Shape dependence of MM(psi(a)): psi_j = theta_{j+1} - theta_j, so d/da = sum_j (.) s_j.
-  for (std::size_t j = 0; j < fa.dmm.size(); ++j) {
-    const double q = inc.eta.dot(fa.dmm[j] * inc.eta) / (2 * dt_);
-    out[Chain::theta_index(static_cast<int>(j) + 1)] += q;
-    out[Chain::theta_index(static_cast<int>(j))] -= q;
+  if (!fa.dmm.empty()) {
+    MatX u = fa.dmm.apply(inc.eta);  // column j: dMM_j eta
+    for (int j = 0; j < fa.dmm.joints(); ++j) {
+      const double q = inc.eta.dot(u.col(j)) / (2 * dt_);
+      out[Chain::theta_index(j + 1)] += q;
+      out[Chain::theta_index(j)] -= q;
+    }
+    if (dmm_eta) *dmm_eta = std::move(u);
   }
   out -= dt_ * model_.stored.grad_a(fa.a, b);
   return out;
 }
 
-MatX DiscreteLagrangian::d1_jacobian(const FrozenMetric& fa, const VecX& b) const {
+MatX DiscreteLagrangian::d1_jacobian(const FrozenMetric& fa, const VecX& b, const MatX* dmm_eta) const {
   const int n = model_.chain.n_elements();
   const int nq = n + 2;
   const Increments inc = increments(fa, b);
@@ -141,10 +145,12 @@ MatX DiscreteLagrangian::d1_jacobian(const FrozenMetric& fa, const VecX& b) cons
     kj(t, t) -= 0.5 * model_.inertia[k] * kappa_second(inc.dth[k]) + g[2 * k + 1] * e_second(inc.dth[k]);
     kj.row(t) -= e_prime(inc.dth[k]) * me.row(2 * k + 1);
   }
-  for (std::size_t j = 0; j < fa.dmm.size(); ++j) {
-    const Eigen::RowVectorXd row = (fa.dmm[j] * inc.eta).transpose() * e_mat;
-    kj.row(Chain::theta_index(static_cast<int>(j) + 1)) += row;
-    kj.row(Chain::theta_index(static_cast<int>(j))) -= row;
+  if (!fa.dmm.empty()) {
+    const MatX rows = (dmm_eta ? *dmm_eta : fa.dmm.apply(inc.eta)).transpose() * e_mat;  // (dMM_j eta)^T E
+    for (int j = 0; j < fa.dmm.joints(); ++j) {
+      kj.row(Chain::theta_index(j + 1)) += rows.row(j);
+      kj.row(Chain::theta_index(j)) -= rows.row(j);
+    }
   }
   kj /= dt_;
   kj -= dt_ * model_.stored.hess_ab(fa.a, b);

@@ -13,6 +13,7 @@
 
 #include <vector>
 
+#include "solvers/swim/added_mass_derivative.h"
 #include "solvers/swim/chain.h"
 #include "solvers/swim/stored_energy.h"
 
@@ -33,7 +34,7 @@ struct FrozenMetric {
   std::vector<Vec2> r, d1, d3;
   std::vector<Eigen::Matrix<double, 2, Eigen::Dynamic>> jr;
   MatX mm;                // 2N x 2N added mass at psi(a) (zero without fluid)
-  std::vector<MatX> dmm;  // dMM/dpsi_j at psi(a); empty means zero
+  AddedMassDerivative dmm;  // dMM/dpsi_j at psi(a) as an operator; empty means zero
 };
 
 FrozenMetric freeze_kinematics(const BeamModel& model, const VecX& a);
@@ -47,10 +48,13 @@ class DiscreteLagrangian {
   DiscreteLagrangian(const BeamModel& model, double dt) : model_(model), dt_(dt) {}
 
   double value(const FrozenMetric& fa, const VecX& b) const;
-  VecX d1(const FrozenMetric& fa, const VecX& b) const;
+  // dmm_eta (optional): receives [dMM_j eta(a, b)]_j, the costly part of D1 that d1_jacobian at the same b
+  // can take instead of recomputing it (Newton evaluates both at each iterate).
+  VecX d1(const FrozenMetric& fa, const VecX& b, MatX* dmm_eta = nullptr) const;
   VecX d2(const FrozenMetric& fa, const VecX& b) const;
   // dD1(a, b)/db, (N+2) x (N+2), not symmetric.
-  MatX d1_jacobian(const FrozenMetric& fa, const VecX& b) const;
+  // dmm_eta: the value d1(fa, b, &dmm_eta) returned for this same b, or nullptr to compute it.
+  MatX d1_jacobian(const FrozenMetric& fa, const VecX& b, const MatX* dmm_eta = nullptr) const;
   // Discrete energy E_{n+1/2} of spec 7.9 split into beam kinetic, fluid kinetic and stored.
   StepEnergy energy(const FrozenMetric& fa, const VecX& b) const;
   double dt() const { return dt_; }

@@ -125,6 +125,7 @@ std::vector<ShapeDirection> outline_shape_directions(const Chain& chain, const V
   for (int j = 0; j + 1 < n; ++j) {
     ShapeDirection& d = dirs[j];
     const Vec2 pivot = chain.joint(r, q, j);
+    d.pivot = pivot;
     d.dnodes.assign(body.nodes.size(), Vec2::Zero());
     d.dcentre.assign(n, Vec2::Zero());
     d.dangle.assign(n, 0.0);

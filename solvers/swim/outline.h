@@ -36,6 +36,7 @@ struct ShapeDirection {
   std::vector<Vec2> dcentre;
   std::vector<double> dangle;
   std::vector<int> panel_motion;  // per panel: 0 fixed, 1 rotating rigidly, -1 deforming (see PanelSystem)
+  Vec2 pivot = Vec2::Zero();      // centre of the rigid rotation of the panels labelled 1 (the joint)
 };
 
 // Half-width of the outline at arclength s in [0, l] (m). Must be 0 at s = 0 and s = l for sharp tips.

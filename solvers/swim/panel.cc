@@ -37,6 +37,10 @@ PanelSystem::PanelSystem(const PanelBody& body, bool keep_pair_cache) : panels_(
     inv_za_.resize(log_ratio_.size());
     inv_zb_.resize(log_ratio_.size());
     log_abs_zb_.resize(log_ratio_.size());
+    rot_anm_x_.resize(log_ratio_.size());
+    rot_anm_q_.resize(log_ratio_.size());
+    rot_cpot_x_.resize(log_ratio_.size());
+    rot_cpot_q_.resize(log_ratio_.size());
   }
   for (int i = 0; i < p; ++i) {
     const C z = 0.5 * (a_[i] + b_[i]);
@@ -64,6 +68,18 @@ PanelSystem::PanelSystem(const PanelBody& body, bool keep_pair_cache) : panels_(
         inv_za_[ij] = std::conj(za) / na;
         inv_zb_[ij] = std::conj(zb) / nb;
         log_abs_zb_[ij] = 0.5 * log_nb;
+        // Source panel j rotating with unit rate about a pivot J, target i at rest: da = i(A - J),
+        // db = i(B - J), dtau = i tau, dL = 0, so dza = -i(A - J), dR = -i (z - J) q with q = 1/za - 1/zb, and
+        //   dAnm = (1/2pi) Re[-i n_i conj(tau) (R + (z - J) q)],
+        //   dCpot = (1/2pi) Re[(z - J) H],  H = -i [conj(tau) (R + za q) + L / zb].
+        // Both are affine in J: Re[X] - Re[Q J] with X, Q stored here (docs/swim.md "Speed").
+        const C q = inv_za_[ij] - inv_zb_[ij];
+        const C e = C(0, -1) * ni * ct;
+        const C h = C(0, -1) * (ct * (r + za * q) + length_[j] * inv_zb_[ij]);
+        rot_anm_x_[ij] = (r + z * q) * e;
+        rot_anm_q_[ij] = q * e;
+        rot_cpot_x_[ij] = z * h;
+        rot_cpot_q_[ij] = h;
       }
     }
   }
@@ -71,7 +87,8 @@ PanelSystem::PanelSystem(const PanelBody& body, bool keep_pair_cache) : panels_(
 }
 
 PanelSystem::Derivative PanelSystem::derivative(const std::vector<Vec2>& dnodes,
-                                                const std::vector<int>& panel_motion) const {
+                                                const std::vector<int>& panel_motion,
+                                                const Vec2* pivot) const {
   assert(cached_);
   const int p = size();
   Derivative d;
@@ -91,6 +108,8 @@ PanelSystem::Derivative PanelSystem::derivative(const std::vector<Vec2>& dnodes,
     d.dcontrol[j] = Vec2(dz[j].real(), dz[j].imag());
   }
   const bool grouped = !panel_motion.empty();
+  assert(!pivot || grouped);
+  const double jx = pivot ? pivot->x() : 0.0, jy = pivot ? pivot->y() : 0.0;
   for (int i = 0; i < p; ++i) {
     const C z = 0.5 * (a_[i] + b_[i]);
     const C ni(tau_[i].imag(), -tau_[i].real());
@@ -107,6 +126,17 @@ PanelSystem::Derivative PanelSystem::derivative(const std::vector<Vec2>& dnodes,
         continue;
       }
       const std::size_t ij = static_cast<std::size_t>(i) * p + j;
+      if (pivot && panel_motion[i] >= 0 && panel_motion[j] >= 0) {
+        // One of the pair at rest (label 0), the other rotating about the pivot (label 1). Rotating both
+        // together changes nothing, so a rotating target and a source at rest give minus the value of a
+        // rotating source and a target at rest.
+        const double sign = panel_motion[j] == 1 ? 1.0 : -1.0;
+        d.danm(i, j) = sign * kInvTwoPi *
+                       (rot_anm_x_[ij].real() - (rot_anm_q_[ij].real() * jx - rot_anm_q_[ij].imag() * jy));
+        d.dcpot(i, j) = sign * kInvTwoPi *
+                        (rot_cpot_x_[ij].real() - (rot_cpot_q_[ij].real() * jx - rot_cpot_q_[ij].imag() * jy));
+        continue;
+      }
       const C r = log_ratio_[ij];
       const C za = z - a_[j];
       const C dza = dz[i] - da[j], dzb = dz[i] - db[j];

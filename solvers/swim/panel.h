@@ -45,8 +45,12 @@ class PanelSystem {
   // Derivatives along node velocities dnodes. panel_motion (optional, one entry per panel) labels panels
   // that move together rigidly with the same label >= 0 (-1: deforms); influence coefficients between two
   // panels of one rigid group are invariant, so their derivative is exactly zero and is skipped.
-  // Requires: constructed with keep_pair_cache.
-  Derivative derivative(const std::vector<Vec2>& dnodes, const std::vector<int>& panel_motion = {}) const;
+  // With `pivot`, the labels mean more: 0 = at rest, 1 = rotating rigidly with unit rate about *pivot
+  // (dnodes = e_z x (node - pivot)), -1 = deforming; the pairs of one panel at rest and one rotating then
+  // come from closed forms affine in the pivot, precomputed once per geometry (about 10 flops a pair instead
+  // of the general complex derivative). Requires: constructed with keep_pair_cache; pivot only with labels.
+  Derivative derivative(const std::vector<Vec2>& dnodes, const std::vector<int>& panel_motion = {},
+                        const Vec2* pivot = nullptr) const;
 
  private:
   using C = std::complex<double>;
@@ -60,6 +64,8 @@ class PanelSystem {
   std::vector<C> log_ratio_;        // R_ij, row-major i * P + j
   std::vector<C> inv_za_, inv_zb_;  // 1/(c_i - A_j), 1/(c_i - B_j)
   std::vector<double> log_abs_zb_;  // ln|c_i - B_j|
+  // Rotation of source j about a pivot J with target i at rest: dAnm_ij, dCpot_ij = (1/2pi) (Re X - Re[Q J]).
+  std::vector<C> rot_anm_x_, rot_anm_q_, rot_cpot_x_, rot_cpot_q_;
 };
 
 }  // namespace fsdyn::swim

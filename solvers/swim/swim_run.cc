@@ -87,9 +87,9 @@ FrozenMetric Swimmer::metric(const VecX& a, bool with_derivative) const {
   const PanelBody body = build_outline(model_.chain, a, half_width_, m_);
   std::vector<ShapeDirection> dirs;
   if (with_derivative) dirs = outline_shape_directions(model_.chain, a, half_width_, m_);
-  ElementAddedMass am = element_added_mass(body, p_.fluid_density, dirs, p_.flux_balance);
+  ElementAddedMass am = element_added_mass(body, p_.fluid_density, dirs, p_.flux_balance, false);
   f.mm = std::move(am.mm);
-  f.dmm = std::move(am.dmm);
+  f.dmm = std::move(am.derivative);
   return f;
 }
 
@@ -122,8 +122,9 @@ bool Swimmer::step() {
   iters_ = 0;
   residual_ = std::numeric_limits<double>::infinity();
   double previous = std::numeric_limits<double>::infinity();
+  MatX dmm_eta;  // dMM_j eta at the current iterate, shared by D1 and its Jacobian
   for (;;) {
-    const VecX r = mom_ + ld.d1(fa, b) + f_half;
+    const VecX r = mom_ + ld.d1(fa, b, &dmm_eta) + f_half;
     residual_ = r.cwiseAbs().maxCoeff();
     if (!std::isfinite(residual_)) return false;
     // Stagnation: Newton converges quadratically, so a residual that no longer halves has reached the
@@ -133,7 +134,7 @@ bool Swimmer::step() {
     if (residual_ <= p_.newton_tolerance || stagnated) break;
     if (iters_ >= p_.newton_max_iterations) return false;
     previous = residual_;
-    b -= ld.d1_jacobian(fa, b).partialPivLu().solve(r);
+    b -= ld.d1_jacobian(fa, b, fa.dmm.empty() ? nullptr : &dmm_eta).partialPivLu().solve(r);
     ++iters_;
   }
   if (!b.allFinite()) return false;
