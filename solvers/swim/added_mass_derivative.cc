@@ -6,6 +6,10 @@ MatX AddedMassDerivative::apply(const VecX& eta) const {
   const int k2 = static_cast<int>(s_.cols());
   MatX out(k2, joints());
   if (dirs_.empty()) return out;
+  if (!dense_.empty()) {
+    for (int j = 0; j < joints(); ++j) out.col(j).noalias() = dense_[j] * eta;
+    return out;
+  }
   // Products with eta shared by every joint (docs/swim.md "Speed").
   const VecX s_eta = s_ * eta, y_eta = y_ * eta, lb_eta = lb_ * eta, psi_eta = psi_ * eta;
   VecX w_eta(s_.rows()), ds(s_.rows()), as(s_.rows());
@@ -51,6 +55,27 @@ std::vector<MatX> AddedMassDerivative::form() const {
     for (int j = 0; j < joints(); ++j) dmm[j].col(c) = u.col(j);
   }
   return dmm;
+}
+
+void AddedMassDerivative::densify() {
+  if (!dense_.empty() || dirs_.empty()) return;
+  const int p = static_cast<int>(s_.rows()), k2 = static_cast<int>(s_.cols());
+  dense_.reserve(dirs_.size());
+  MatX w(p, k2);
+  for (const Direction& d : dirs_) {
+    const int rows = static_cast<int>(d.db.rows()), f = d.first, a = f + rows;
+    // W_j = dCpot_j^T L B - dAnm_j^T Y on the non-zero blocks (see apply()).
+    w.topRows(f).noalias() = d.dcpot.block(f, 0, p - f, f).transpose() * lb_.bottomRows(p - f);
+    w.topRows(f).noalias() -= d.danm.block(f, 0, p - f, f).transpose() * y_.bottomRows(p - f);
+    w.middleRows(f, rows).noalias() = d.dcpot.middleCols(f, rows).transpose() * lb_;
+    w.middleRows(f, rows).noalias() -= d.danm.middleCols(f, rows).transpose() * y_;
+    w.bottomRows(p - a).noalias() = d.dcpot.block(0, a, a, p - a).transpose() * lb_.topRows(a);
+    w.bottomRows(p - a).noalias() -= d.danm.block(0, a, a, p - a).transpose() * y_.topRows(a);
+    MatX m = s_.transpose() * w;
+    m.noalias() += d.db.transpose() * y_.middleRows(f, rows);
+    m.noalias() += psi_.middleRows(f, rows).transpose() * d.g;
+    dense_.push_back(-0.5 * rho_f_ * (m + m.transpose()));
+  }
 }
 
 }  // namespace fsdyn::swim

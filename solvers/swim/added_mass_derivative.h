@@ -46,11 +46,16 @@ class AddedMassDerivative {
   MatX apply(const VecX& eta) const;
   // The dense, symmetric dMM_j (2N x 2N), column by column from apply(); for tests and diagnostics.
   std::vector<MatX> form() const;
+  // Forms the dense dMM_j by matrix-matrix products (O(P^2 N) per joint) and makes apply() use them: worth
+  // it when a step needs many applications (Newton near its rounding floor, see docs/swim.md "Speed").
+  void densify();
+  bool dense() const { return !dense_.empty(); }
 
  private:
   double rho_f_ = 0;
   MatX s_, y_, psi_, lb_;
   std::vector<Direction> dirs_;
+  std::vector<MatX> dense_;  // dMM_j once densify() ran
 };
 
 }  // namespace fsdyn::swim

@@ -112,9 +112,13 @@ VecX Swimmer::generalized_force(double t) const {
   return f;
 }
 
+namespace {
+constexpr int kIteratesBeforeDenseDmm = 4;
+}  // namespace
+
 bool Swimmer::step() {
   const double dt = p_.time_step;
-  const FrozenMetric fa = metric(q_, true);
+  FrozenMetric fa = metric(q_, true);
   const DiscreteLagrangian ld(model_, dt);
   const double t_mid = (static_cast<double>(n_) + 0.5) * dt;
   const VecX f_half = 0.5 * dt * generalized_force(t_mid);  // F-_n = F+_n (midpoint rule, 7.6)
@@ -134,6 +138,9 @@ bool Swimmer::step() {
     if (residual_ <= p_.newton_tolerance || stagnated) break;
     if (iters_ >= p_.newton_max_iterations) return false;
     previous = residual_;
+    // Each iterate costs an O(P^2)-per-joint application of dMM (added_mass_derivative.h); past a few
+    // iterates forming the dense dMM_j once is cheaper (Newton at its rounding floor, docs/swim.md "Speed").
+    if (iters_ == kIteratesBeforeDenseDmm) fa.dmm.densify();
     b -= ld.d1_jacobian(fa, b, fa.dmm.empty() ? nullptr : &dmm_eta).partialPivLu().solve(r);
     ++iters_;
   }

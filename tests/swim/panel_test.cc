@@ -184,6 +184,28 @@ TEST(ChainOutline, T6_ShapeDerivativeMatchesCentralDifferences) {
   }
 }
 
+// The two evaluations of dMM_j eta (docs/swim.md "Speed"): block matrix-vector products with the stored
+// influence derivatives, and the dense dMM_j formed by matrix-matrix products (densify). Reference: each
+// other, an independent order of the same sums; tolerance 1e-12 relative (rounding only).
+TEST(ChainOutline, T6_ShapeDerivativeOperatorMatchesDenseForm) {
+  std::mt19937 rng(17);
+  for (int n : {3, 9, 27}) {
+    const int panels = n == 3 ? 12 : 4;
+    const VecX q = bent(n, rng, 0.3);
+    ElementAddedMass am = chain_mm(n, panels, q, true);
+    std::uniform_real_distribution<double> u(-1, 1);
+    VecX eta(2 * n);
+    for (int i = 0; i < 2 * n; ++i) eta[i] = u(rng);
+    const MatX op = am.derivative.apply(eta);
+    am.derivative.densify();
+    ASSERT_TRUE(am.derivative.dense());
+    const MatX dense = am.derivative.apply(eta);
+    const double err = (op - dense).cwiseAbs().maxCoeff() / dense.cwiseAbs().maxCoeff();
+    std::printf("N = %d: dMM eta, operator vs dense form, max rel. difference %.3e (tol 1e-12)\n", n, err);
+    EXPECT_LT(err, 1e-12);
+  }
+}
+
 TEST(ChainOutline, T7_FluxBalancing) {
   std::mt19937 rng(3);
   const int n = 9;
