@@ -72,6 +72,7 @@ class Swimmer {
   Vec2 com_velocity_ = Vec2::Zero();
   Vec2 fluid_impulse_ = Vec2::Zero();
   VecX qdot0_;
+  FrozenMetric last_metric_;  // the last step's metric, kept only for allocation reuse (see step())
 };
 
 // Runs p into ctx: declares the channels, records every output_every steps (and the last step), sets the

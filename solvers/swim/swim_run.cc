@@ -167,6 +167,10 @@ bool Swimmer::step() {
   const VecX g = fa.mm * eta / dt;
   fluid_impulse_ = Vec2::Zero();
   for (int k = 0; k < p_.elements; ++k) fluid_impulse_ += g[2 * k] * fa.d1[k];
+  // Keep this step's metric until the next one is built: its few MB of influence derivatives (N = 27) are
+  // then freed below the new ones and reused by the allocator, instead of being returned to the system and
+  // faulted in again every step (which cost more than the arithmetic saved; docs/swim.md "Speed").
+  last_metric_ = std::move(fa);
   return true;
 }
 
