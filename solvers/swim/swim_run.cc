@@ -87,9 +87,9 @@ FrozenMetric Swimmer::metric(const VecX& a, bool with_derivative) const {
   const PanelBody body = build_outline(model_.chain, a, half_width_, m_);
   std::vector<ShapeDirection> dirs;
   if (with_derivative) dirs = outline_shape_directions(model_.chain, a, half_width_, m_);
-  ElementAddedMass am = element_added_mass(body, p_.fluid_density, dirs, p_.flux_balance);
+  ElementAddedMass am = element_added_mass(body, p_.fluid_density, dirs, p_.flux_balance, false);
   f.mm = std::move(am.mm);
-  f.dmm = std::move(am.dmm);
+  f.dmm = std::move(am.derivative);
   return f;
 }
 
@@ -112,9 +112,13 @@ VecX Swimmer::generalized_force(double t) const {
   return f;
 }
 
+namespace {
+constexpr int kIteratesBeforeDenseDmm = 4;
+}  // namespace
+
 bool Swimmer::step() {
   const double dt = p_.time_step;
-  const FrozenMetric fa = metric(q_, true);
+  FrozenMetric fa = metric(q_, true);
   const DiscreteLagrangian ld(model_, dt);
   const double t_mid = (static_cast<double>(n_) + 0.5) * dt;
   const VecX f_half = 0.5 * dt * generalized_force(t_mid);  // F-_n = F+_n (midpoint rule, 7.6)
@@ -122,8 +126,9 @@ bool Swimmer::step() {
   iters_ = 0;
   residual_ = std::numeric_limits<double>::infinity();
   double previous = std::numeric_limits<double>::infinity();
+  MatX dmm_eta;  // dMM_j eta at the current iterate, shared by D1 and its Jacobian
   for (;;) {
-    const VecX r = mom_ + ld.d1(fa, b) + f_half;
+    const VecX r = mom_ + ld.d1(fa, b, &dmm_eta) + f_half;
     residual_ = r.cwiseAbs().maxCoeff();
     if (!std::isfinite(residual_)) return false;
     // Stagnation: Newton converges quadratically, so a residual that no longer halves has reached the
@@ -133,7 +138,10 @@ bool Swimmer::step() {
     if (residual_ <= p_.newton_tolerance || stagnated) break;
     if (iters_ >= p_.newton_max_iterations) return false;
     previous = residual_;
-    b -= ld.d1_jacobian(fa, b).partialPivLu().solve(r);
+    // Each iterate costs an O(P^2)-per-joint application of dMM (added_mass_derivative.h); past a few
+    // iterates forming the dense dMM_j once is cheaper (Newton at its rounding floor, docs/swim.md "Speed").
+    if (iters_ == kIteratesBeforeDenseDmm) fa.dmm.densify();
+    b -= ld.d1_jacobian(fa, b, fa.dmm.empty() ? nullptr : &dmm_eta).partialPivLu().solve(r);
     ++iters_;
   }
   if (!b.allFinite()) return false;
@@ -159,6 +167,10 @@ bool Swimmer::step() {
   const VecX g = fa.mm * eta / dt;
   fluid_impulse_ = Vec2::Zero();
   for (int k = 0; k < p_.elements; ++k) fluid_impulse_ += g[2 * k] * fa.d1[k];
+  // Keep this step's metric until the next one is built: its few MB of influence derivatives (N = 27) are
+  // then freed below the new ones and reused by the allocator, instead of being returned to the system and
+  // faulted in again every step (which cost more than the arithmetic saved; docs/swim.md "Speed").
+  last_metric_ = std::move(fa);
   return true;
 }
 
