@@ -203,7 +203,10 @@ void SlurmExecutor::submit(const storage::RunRecord& run) {
   req.wall_time_ms = wall.count();
   req.cpus = batch_cpus(spec);
   req.ranks = batch_ranks(spec);
-  req.memory_bytes = kind->estimate ? kind->estimate(spec).memory_bytes : 0;
+  // The run's own estimate (JobKind::prepare); a stored spec that no longer prepares asks for no memory and
+  // fails on the node with the worker's INVALID_SPEC.
+  const auto prepared = kind->prepare(spec);
+  req.memory_bytes = prepared ? prepared->estimate.memory_bytes : 0;
   req.signal_seconds = slurm_.signal_seconds;
   if (!req.artifact_dir.empty()) {
     std::error_code ec;
