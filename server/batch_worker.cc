@@ -201,7 +201,8 @@ int run_batch_worker(const WorkerOptions& o) {
   storage::StoreOptions so;
   so.open_check = storage::StoreOptions::OpenCheck::kNone;  // fsdynd checked the file at its start
   storage::Status st;
-  auto store = storage::Store::open(o.db_path, so, &st);
+  // A SQLite path or a postgresql:// URL: the store fsdynd runs on (docs/operations.md "Cluster").
+  auto store = storage::Store::open_url(o.db_path, so, &st);
   if (!store) {
     say(o, "cannot open database " + o.db_path + ": " + st.message);
     return 1;

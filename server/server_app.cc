@@ -117,7 +117,11 @@ bool ServerApp::start(std::string* error) {
                          : config_.artifact_dir;
   if (config_.executor == "slurm") {
     SlurmOptions so_slurm = config_.slurm;
-    so_slurm.db_path = std::filesystem::absolute(config_.db_path).string();
+    // The workers open the same store: the --store URL as given (the nodes must reach that server, as its
+    // host names it), else the SQLite file by absolute path. Job logs default beside the SQLite file's place.
+    so_slurm.db_path = by_url ? config_.store_url : std::filesystem::absolute(config_.db_path).string();
+    if (by_url && so_slurm.log_dir.empty())
+      so_slurm.log_dir = (std::filesystem::absolute(config_.db_path).parent_path() / "fsdyn-slurm-logs").string();
     eo.artifact_root = std::filesystem::absolute(eo.artifact_root).string();
     executor_ = std::make_unique<SlurmExecutor>(*store_, eo, so_slurm);
   } else if (config_.executor == "local") {

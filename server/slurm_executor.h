@@ -29,7 +29,7 @@ struct SlurmOptions {
   std::string partition, account;  // sbatch --partition / --account; empty = the cluster's defaults
   std::chrono::milliseconds poll_interval{std::chrono::seconds(2)};
   std::string worker;              // fsdyn-worker path on the nodes; empty = next to this fsdynd
-  std::string db_path;             // the database path as the nodes see it
+  std::string db_path;             // the store as the nodes see it: SQLite path or postgresql:// URL
   std::string log_dir;             // job output files; empty = <database folder>/fsdyn-slurm-logs
   // The Slurm programs (a test may point them at fakes).
   std::string sbatch = "sbatch", squeue = "squeue", sacct = "sacct", scancel = "scancel", scontrol = "scontrol";

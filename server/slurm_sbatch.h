@@ -19,7 +19,7 @@ struct BatchJobRequest {
   std::string run_id;
   std::string sbatch = "sbatch";  // program
   std::string worker;             // path of fsdyn-worker on the nodes
-  std::string db_path;            // the database, as the nodes see it
+  std::string db_path;            // the store (SQLite path or postgresql:// URL), as the nodes see it
   std::string artifact_dir;       // the run's artifact folder; empty = none
   std::string log_dir;            // where Slurm writes the job's stdout/stderr (<log_dir>/<run id>-<job>.out)
   std::string partition, account; // empty = the cluster's default

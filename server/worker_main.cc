@@ -1,6 +1,6 @@
 // fsdyn-worker: runs one run of the store on a cluster node, as the batch job fsdynd --executor slurm
 // submitted for it (server/batch_worker.h; docs/operations.md "Cluster").
-//   fsdyn-worker --db PATH [--artifact-dir DIR] [--point-offset N [--points-per-task K]] [--wall-time S] [--job ID] RUN_ID
+//   fsdyn-worker --db PATH|URL [--artifact-dir DIR] [--point-offset N [--points-per-task K]] [--wall-time S] [--job ID] RUN_ID
 // The job id comes from Slurm's environment (SLURM_ARRAY_JOB_ID, else SLURM_JOB_ID) unless --job is given;
 // in a job array the sweep point is --point-offset + SLURM_ARRAY_TASK_ID.
 #include <csignal>
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   int64_t point_offset = -1;
   double wall_time = 0;
   CLI::App app{"fsdyn-worker: runs one fsdyn run as a Slurm batch job"};
-  app.add_option("--db", o.db_path, "The database fsdynd uses (as this node sees it)")->required();
+  app.add_option("--db", o.db_path, "The store fsdynd uses, as this node sees it: a SQLite file path or a postgresql:// URL")->required();
   app.add_option("--artifact-dir", o.artifact_dir, "The run's folder for field files");
   app.add_option("--point-offset", point_offset, "Job array task: the sweep point of task 0")->check(CLI::NonNegativeNumber);
   int64_t points_per_task = 1;

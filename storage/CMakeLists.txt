@@ -8,6 +8,7 @@ add_library(fsdyn_storage STATIC
   codec.cc
   migrations.cc
   paths.cc
+  postgres_batch.cc
   postgres_conn.cc
   postgres_lease.cc
   postgres_migrations.cc

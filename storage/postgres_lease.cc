@@ -13,17 +13,20 @@ constexpr const char* kNoLease = "lease_owner = '', lease_expires = 0, writer_ge
 Status pg_requeue_expired(PgConn& c, const std::string& note, std::vector<std::string>* requeued,
                           std::vector<std::string>* cancelled) {
   std::vector<std::pair<int64_t, std::string>> a, b;
+  // A run with a batch job has no lease: its job's worker holds it and the executor following the job ends
+  // it if the job dies (docs/storage.md "Batch jobs"), so it is never requeued here.
   try {
     PgTransaction txn(c);
     PgResult r = c.exec(std::string("UPDATE runs SET state = 1, start_time = 0, ") + kResetProgress + ", " + kNoLease +
-                            ", note = $1 WHERE state = 2 AND lease_expires < fsdyn_now_us() RETURNING create_time, id",
+                            ", note = $1 WHERE state = 2 AND lease_expires < fsdyn_now_us() AND batch_job = '' "
+                            "RETURNING create_time, id",
                         PgParams().text(note));
     for (int i = 0; i < r.rows(); ++i) a.emplace_back(r.i64(i, 0), r.text(i, 1));
     // The user asked for these to stop; running them again would be wrong (docs/storage.md "Queue").
     PgResult s = c.exec(std::string("UPDATE runs SET state = 6, end_time = fsdyn_now_us(), error_code = 1, "
                                     "error_reason = 'CANCELLED', error_message = 'cancelled: the server stopped while "
                                     "the cancellation was in progress', note = 'cancelled at restart (was CANCELLING)', ") +
-                        kNoLease + " WHERE state = 3 AND lease_expires < fsdyn_now_us() RETURNING create_time, id");
+                        kNoLease + " WHERE state = 3 AND lease_expires < fsdyn_now_us() AND batch_job = '' RETURNING create_time, id");
     for (int i = 0; i < s.rows(); ++i) b.emplace_back(s.i64(i, 0), s.text(i, 1));
     for (const auto& [t, id] : a) c.exec("SELECT pg_notify('fsdyn_change', $1)", PgParams().text(id));
     for (const auto& [t, id] : b) c.exec("SELECT pg_notify('fsdyn_change', $1)", PgParams().text(id));

@@ -26,7 +26,7 @@
 
 namespace fsdyn::storage::detail {
 
-// Requeues every RUNNING run whose lease expired (QUEUED, progress cleared, chunks kept until the next
+// Requeues every RUNNING run (without a batch job: its job's worker holds it) whose lease expired (QUEUED, progress cleared, chunks kept until the next
 // attempt's begin_results, note = note) and ends every expired CANCELLING run CANCELLED (note "cancelled at
 // restart (was CANCELLING)"). Ids in create_time order. One transaction on c.
 Status pg_requeue_expired(PgConn& c, const std::string& note, std::vector<std::string>* requeued,

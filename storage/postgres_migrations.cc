@@ -95,9 +95,28 @@ CREATE INDEX runs_lease ON runs(lease_expires) WHERE state IN (2, 3);
 CREATE SEQUENCE writer_generations;
 )sql";
 
+// Version 3: batch execution (docs/operations.md "Cluster"; SQLite's migration 4 in migrations.cc).
+// runs.batch_job is the scheduler's job of the current attempt (empty = not submitted); a run with one is held
+// by that job's worker, not by a front-end's lease, so the lease scans and the claim skip it.
+// runs.batch_marker is the completion marker the worker writes as it ends the run. sweep_points holds the rows
+// of a sweep run as an array job, one per point, until the task that stores the last one gathers them.
+// runs_batch serves live_batch_runs (the few submitted, unfinished runs).
+constexpr const char* kV3 = R"sql(
+ALTER TABLE runs ADD COLUMN batch_job text NOT NULL DEFAULT '',
+                 ADD COLUMN batch_marker text NOT NULL DEFAULT '';
+CREATE TABLE sweep_points(
+  run_id text NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+  point bigint NOT NULL,
+  row bytea NOT NULL,
+  PRIMARY KEY(run_id, point)
+);
+CREATE INDEX runs_batch ON runs(create_time, id) WHERE state IN (1, 2, 3) AND batch_job <> '';
+)sql";
+
 constexpr PgMigration kMigrations[] = {
     {1, "runs, labels, request ids, channels, chunks", kV1},
     {2, "the queue: leases, writer generations, claim and lease indexes", kV2},
+    {3, "batch jobs: runs.batch_job, runs.batch_marker, sweep_points", kV3},
 };
 
 // Any constant shared by every fsdyn: pg_advisory_xact_lock(key) serializes migrating processes.

@@ -233,6 +233,16 @@ void PgStore::update_progress(const std::string& id, const Progress& progress) {
   }
 }
 
+void pg_write_end(PgConn& c, const std::string& id, RunState final_state, const RunError& error,
+                  const std::string& summary) {
+  const std::string metadata = encode_string_map(error.metadata);
+  c.exec("UPDATE runs SET state = $2::smallint, end_time = fsdyn_now_us(), error_code = $3::integer, "
+         "error_reason = $4, error_message = $5, error_metadata = $6, summary = $7, lease_owner = '', "
+         "lease_expires = 0, writer_generation = 0 WHERE id = $1",
+         PgParams().text(id).i64(static_cast<int64_t>(final_state)).i64(error.code).text(error.reason)
+             .text(error.message).bytes(metadata).bytes(summary));
+}
+
 Status PgStore::finish_run(const std::string& id, RunState final_state, const RunError& error,
                            const std::string& summary) {
   if (!is_terminal(final_state)) {
@@ -250,12 +260,7 @@ Status PgStore::finish_run(const std::string& id, RunState final_state, const Ru
       return Status::FailedPrecondition("run " + id + " is " + to_string(*state) +
                                         "; only a RUNNING or CANCELLING run can be finished");
     }
-    const std::string metadata = encode_string_map(error.metadata);
-    c->exec("UPDATE runs SET state = $2::smallint, end_time = fsdyn_now_us(), error_code = $3::integer, "
-            "error_reason = $4, error_message = $5, error_metadata = $6, summary = $7, lease_owner = '', "
-            "lease_expires = 0, writer_generation = 0 WHERE id = $1",
-            PgParams().text(id).i64(static_cast<int64_t>(final_state)).i64(error.code).text(error.reason)
-                .text(error.message).bytes(metadata).bytes(summary));
+    pg_write_end(*c, id, final_state, error, summary);
     pg_notify_change(*c, id);
     txn.commit();
   } catch (const PgError& e) {

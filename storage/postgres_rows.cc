@@ -34,6 +34,8 @@ RunRecord read_pg_run(const PgResult& r, int i) {
   run.summary = r.text(i, 22);
   run.last_seq = r.i64(i, 23);
   run.note = r.text(i, 24);
+  run.batch_job = r.text(i, 25);
+  run.batch_marker = r.text(i, 26);
   return run;
 }
 

@@ -270,12 +270,12 @@ std::optional<RunRecord> PgStore::claim_next_run(const std::vector<std::string>&
   if (closed_) return std::nullopt;
   // The head of the queue, skipping rows another front-end is claiming this instant (SKIP LOCKED: it does
   // not wait for them, and never takes the same run), marked RUNNING with this store's lease, in one
-  // statement. Served by the partial index runs_queue.
+  // statement. Served by the partial index runs_queue. A run submitted to a batch job waits for its worker.
   const std::string sql =
       std::string("UPDATE runs SET state = 2, start_time = fsdyn_now_us(), end_time = 0, attempt = attempt + 1, ") +
       kResetProgress +
       ", lease_owner = $1, lease_expires = fsdyn_now_us() + $2::bigint, writer_generation = 0 "
-      "WHERE id = (SELECT id FROM runs WHERE state = 1 AND NOT (owner = ANY($3::text[])) "
+      "WHERE id = (SELECT id FROM runs WHERE state = 1 AND batch_job = '' AND NOT (owner = ANY($3::text[])) "
       "ORDER BY priority DESC, create_time, id COLLATE \"C\" LIMIT 1 FOR UPDATE SKIP LOCKED) AND state = 1 "
       "RETURNING " + kRunColumns;
   try {

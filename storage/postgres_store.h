@@ -60,6 +60,19 @@ class PgStore : public Store {
   int64_t wait_for_change(const std::string& id, int64_t after_seq,
                           std::chrono::steady_clock::time_point deadline) override;
 
+  // Batch execution (store.h; postgres_batch.cc): the same contracts as SQLite's. A run with a batch job is
+  // held by the job's worker, not by a lease: writes are fenced by the job id instead.
+  std::vector<RunRecord> unsubmitted_runs(int limit) override;
+  std::vector<RunRecord> live_batch_runs() override;
+  Status set_batch_job(const std::string& id, const std::string& batch_job) override;
+  Status start_batch_run(const std::string& id, const std::string& job, bool array_task, RunRecord* started) override;
+  Status finish_batch_run(const std::string& id, const std::string& job, RunState state, const RunError& error,
+                          const std::string& summary, const std::string& marker) override;
+  Status end_batch_run(const std::string& id, RunState state, const RunError& error, const std::string& note) override;
+  Status requeue_batch_run(const std::string& id, bool keep_job, const std::string& note) override;
+  Status put_sweep_point(const std::string& id, int64_t point, const std::string& row, int64_t* stored) override;
+  std::vector<std::pair<int64_t, std::string>> sweep_points(const std::string& id) override;
+
   std::string integrity_check() override;
   void close() override;
   void set_stop_listener(std::function<void(const std::string&)> listener) override;
@@ -110,6 +123,11 @@ class PgRunWriter : public RunWriter {
   std::shared_ptr<WriterBuffer> buffer_;
   int64_t samples_ = 0;
 };
+
+// The end of a run on c (inside the caller's transaction, the row locked): state, end_time = now, error,
+// summary, and no lease or writer any more.
+void pg_write_end(PgConn& c, const std::string& id, RunState final_state, const RunError& error,
+                  const std::string& summary);
 
 // Submits the buffered rows of b, if any, as one chunk batch. Requires b.mu held.
 void pg_cut_locked(WriterBuffer& b, PgWriteQueue& queue, bool backpressure);

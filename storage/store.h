@@ -183,7 +183,8 @@ class Store {
   // --- queue ---
   // Atomically takes the QUEUED run with the highest priority, oldest first, and marks it RUNNING with
   // start_time = now and attempt + 1, skipping runs whose owner is in skip_owners (owners at their limit of
-  // running runs). nullopt when no run qualifies.
+  // running runs) and runs submitted to a batch job (their job's worker starts them). nullopt when no run
+  // qualifies.
   virtual std::optional<RunRecord> claim_next_run(const std::vector<std::string>& skip_owners) = 0;
   std::optional<RunRecord> claim_next_run() { return claim_next_run(std::vector<std::string>{}); }
   // At start-up: every run left RUNNING by a previous process (and not by a batch job, which runs on without

@@ -109,14 +109,16 @@ Status op_claim_next_run(WriterState& w, const std::vector<std::string>& skip_ow
   claimed->reset();
   std::string id;
   if (skip_owners.empty()) {
-    // Served by the runs_queue index (state, priority DESC, create_time, id): one seek, no sort.
-    auto s = w.db.use("SELECT id FROM runs WHERE state = ? ORDER BY priority DESC, create_time ASC, id ASC LIMIT 1");
+    // Served by the runs_queue index (state, priority DESC, create_time, id): one seek, no sort. A run
+    // submitted to a batch job (batch_job set) waits for its worker instead.
+    auto s = w.db.use("SELECT id FROM runs WHERE state = ? AND batch_job = '' ORDER BY priority DESC, create_time ASC, id ASC "
+                      "LIMIT 1");
     s->bind(1, static_cast<int>(RunState::kQueued));
     if (!s->step()) return Status::Ok();
     id = s->text(0);
   } else {
     // The same index walk, passing over the skipped owners' runs; not cached: the IN list varies in length.
-    std::string sql = "SELECT id FROM runs WHERE state = ? AND owner NOT IN (";
+    std::string sql = "SELECT id FROM runs WHERE state = ? AND batch_job = '' AND owner NOT IN (";
     for (size_t i = 0; i < skip_owners.size(); ++i) sql += i ? ", ?" : "?";
     sql += ") ORDER BY priority DESC, create_time ASC, id ASC LIMIT 1";
     Stmt s(w.db.raw(), sql);

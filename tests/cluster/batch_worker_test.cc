@@ -1,6 +1,5 @@
-// The store's batch-execution operations (storage/store.h "batch execution", migration 4) and the worker of
-// a batch job (server/batch_worker.h) on a real SQLite file, without a cluster: the worker is given its job id
-// as Slurm would (--job). References: the contracts of store.h; for the numbers, the same run executed
+// The worker of a batch job (server/batch_worker.h) on a real SQLite file, without a cluster: the worker is
+// given its job id as Slurm would (--job). References: the contracts of store.h; for the numbers, the same run executed
 // in-process by the solver library (rig::sweep_points for a sweep, the local executor's record of a rig run),
 // which the batch path must reproduce exactly (same code, same machine: equal to the last bit).
 #include <google/protobuf/util/json_util.h>
@@ -43,74 +42,8 @@ storage::RunRecord run_of(const std::string& id, const fsdyn::v1::RunSpec& spec)
   return r;
 }
 
-TEST(BatchStore, SubmittedRunsStayQueuedUntilTheirWorkerStarts) {
-  TempDir dir;
-  auto store = open_store(dir);
-  ASSERT_TRUE(store->insert_run(storage::testing::make_run("a", 0, 1), nullptr).ok());
-  ASSERT_TRUE(store->insert_run(storage::testing::make_run("b", 5, 2), nullptr).ok());
-  auto pending = store->unsubmitted_runs(10);
-  ASSERT_EQ(pending.size(), 2u);
-  EXPECT_EQ(pending[0].id, "b");  // queue order: priority first
-  ASSERT_TRUE(store->set_batch_job("b", "101").ok());
-  EXPECT_EQ(store->set_batch_job("b", "102").code, storage::Status::Code::kFailedPrecondition);  // already submitted
-  ASSERT_EQ(store->unsubmitted_runs(10).size(), 1u);
-  auto live = store->live_batch_runs();
-  ASSERT_EQ(live.size(), 1u);
-  EXPECT_EQ(live[0].batch_job, "101");
-  EXPECT_EQ(live[0].state, RunState::kQueued);
-
-  // Only the run's own job starts it; the attempt counts from there.
-  storage::RunRecord started;
-  EXPECT_EQ(store->start_batch_run("b", "999", false, &started).code, storage::Status::Code::kFailedPrecondition);
-  ASSERT_TRUE(store->start_batch_run("b", "101", false, &started).ok());
-  EXPECT_EQ(started.state, RunState::kRunning);
-  EXPECT_EQ(started.attempt, 1);
-  // Another task of an array joins the attempt; Slurm rerunning the same job starts a new one.
-  ASSERT_TRUE(store->start_batch_run("b", "101", true, &started).ok());
-  EXPECT_EQ(started.attempt, 1);
-  ASSERT_TRUE(store->start_batch_run("b", "101", false, &started).ok());
-  EXPECT_EQ(started.attempt, 2);
-
-  // A restarting fsdynd leaves batch runs to their jobs.
-  EXPECT_TRUE(store->requeue_interrupted_runs().empty());
-  EXPECT_EQ(store->get_run("b")->state, RunState::kRunning);
-
-  // The end is fenced by the job and leaves the marker.
-  EXPECT_EQ(store->finish_batch_run("b", "100", RunState::kSucceeded, {}, "", "x").code,
-            storage::Status::Code::kFailedPrecondition);
-  ASSERT_TRUE(store->finish_batch_run("b", "101", RunState::kSucceeded, {}, "", "SUCCEEDED by job 101").ok());
-  EXPECT_EQ(store->get_run("b")->batch_marker, "SUCCEEDED by job 101");
-  EXPECT_TRUE(store->live_batch_runs().empty());
-}
-
-TEST(BatchStore, RequeueClearsTheJobAndTheServerCanEndAnyLiveRun) {
-  TempDir dir;
-  auto store = open_store(dir);
-  ASSERT_TRUE(store->insert_run(storage::testing::make_run("a"), nullptr).ok());
-  ASSERT_TRUE(store->set_batch_job("a", "7,9").ok());
-  ASSERT_TRUE(store->start_batch_run("a", "9", true, nullptr).ok());  // a task of the second array
-  int64_t stored = 0;
-  ASSERT_TRUE(store->put_sweep_point("a", 3, "row3", &stored).ok());
-  ASSERT_TRUE(store->put_sweep_point("a", 3, "row3again", &stored).ok());
-  EXPECT_EQ(stored, 1);  // the same point twice is one point
-  ASSERT_TRUE(store->put_sweep_point("a", 0, "row0", &stored).ok());
-  EXPECT_EQ(stored, 2);
-  ASSERT_TRUE(store->requeue_batch_run("a", false, "requeued: preempted").ok());
-  auto r = store->get_run("a");
-  EXPECT_EQ(r->state, RunState::kQueued);
-  EXPECT_EQ(r->batch_job, "");
-  EXPECT_EQ(r->note, "requeued: preempted");
-  EXPECT_TRUE(store->sweep_points("a").empty());  // the attempt's points go with it
-  ASSERT_EQ(store->unsubmitted_runs(5).size(), 1u);
-
-  ASSERT_TRUE(store->set_batch_job("a", "12").ok());
-  storage::RunError e;
-  e.code = 10;
-  e.reason = "BATCH_JOB_LOST";
-  ASSERT_TRUE(store->end_batch_run("a", RunState::kFailed, e, "n").ok());
-  EXPECT_EQ(store->get_run("a")->error.reason, "BATCH_JOB_LOST");
-  EXPECT_EQ(store->end_batch_run("a", RunState::kFailed, e, "n").code, storage::Status::Code::kFailedPrecondition);
-}
+// The store's batch operations themselves are tested against both backends in
+// tests/storage/store_batch_test.cc.
 
 #ifdef FSDYN_HAVE_RIG
 TEST(BatchWorker, RunsARigRunIntoTheStoreAndLeavesItsMarker) {

@@ -22,6 +22,7 @@ fsdyn_unity_build(fsdyn_storage_tests)
 gtest_discover_tests(fsdyn_storage_tests PROPERTIES LABELS unit)
 
 add_executable(fsdyn_store_tests
+  store_batch_test.cc
   store_concurrency_test.cc
   store_owner_test.cc
   store_postgres_test.cc
