@@ -31,15 +31,13 @@ gtest_discover_tests(cluster_slurm_tests TEST_PREFIX cluster.
   DISCOVERY_TIMEOUT 60)
 
 # Slurm + PostgreSQL: fsdynd --executor slurm --store postgresql://... with workers writing to the test
-# cluster of the fixture "postgres" (tests/storage/CMakeLists.txt). About 20 s. The PostgreSQL state folder
-# is compiled in (the test sets FSDYN_TEST_PG_STATE from it unless set): ENVIRONMENT here carries SLURM_CONF.
+# cluster of the fixture "postgres" (tests/storage/CMakeLists.txt). About 30 s. gtest_add_tests (tests listed
+# at configure time) so that set_tests_properties can take the two fixtures and two environment entries.
 add_executable(cluster_slurm_pg_tests slurm_postgres_test.cc)
 target_link_libraries(cluster_slurm_pg_tests PRIVATE fsdyn_integration_harness fsdyn_storage GTest::gtest_main
   nlohmann_json::nlohmann_json)
-string(REPLACE "FSDYN_TEST_PG_STATE=" "" pg_state "${FSDYN_PG_TEST_ENV}")
-target_compile_definitions(cluster_slurm_pg_tests PRIVATE FSDYN_TEST_PG_STATE_DIR="${pg_state}")
 add_dependencies(cluster_slurm_pg_tests fsdyn-worker)
-gtest_discover_tests(cluster_slurm_pg_tests TEST_PREFIX cluster.
-  PROPERTIES LABELS integration TIMEOUT 180 FIXTURES_REQUIRED "cluster.slurm;postgres" RESOURCE_LOCK slurm
-             ENVIRONMENT SLURM_CONF=${slurm_dir}/slurm.conf
-  DISCOVERY_TIMEOUT 60)
+gtest_add_tests(TARGET cluster_slurm_pg_tests TEST_PREFIX cluster. TEST_LIST slurm_pg_tests)
+set_tests_properties(${slurm_pg_tests} PROPERTIES LABELS integration TIMEOUT 180
+  FIXTURES_REQUIRED "cluster.slurm;postgres" RESOURCE_LOCK slurm
+  ENVIRONMENT "SLURM_CONF=${slurm_dir}/slurm.conf;${FSDYN_PG_TEST_ENV}")

@@ -42,7 +42,6 @@ CommandResult cli(Harness& h, std::vector<std::string> args) {
 TEST(SlurmPostgres, CliRunExecutesAsASlurmJobIntoPostgresAndIsSeenFromASecondFrontEnd) {
   // The fixtures (tests/cluster/CMakeLists.txt) started both services; without them this fails, not skips.
   ASSERT_NE(std::getenv("SLURM_CONF"), nullptr) << "SLURM_CONF is unset: run through ctest (fixture cluster.slurm)";
-  ::setenv("FSDYN_TEST_PG_STATE", FSDYN_TEST_PG_STATE_DIR, 0);
   storage::testing::PostgresTestDatabase db;
   const std::vector<std::string> flags = {"--executor", "slurm", "--poll-interval", "0.2", "--store", db.url()};
   Harness a(flags), b(flags);
@@ -82,7 +81,13 @@ TEST(SlurmPostgres, CliRunExecutesAsASlurmJobIntoPostgresAndIsSeenFromASecondFro
   const std::string job = row.text(0, 0);
   ASSERT_FALSE(job.empty());
   EXPECT_EQ(row.text(0, 1), "SUCCEEDED by job " + job);
-  const CommandResult q = run_command({tool("squeue"), "--noheader", "--states=all", "--job=" + job, "--format=%j|%T"});
+  // The worker's process exits a moment after its marker commits: Slurm says COMPLETED then.
+  CommandResult q;
+  for (int i = 0; i < 150; ++i) {
+    q = run_command({tool("squeue"), "--noheader", "--states=all", "--job=" + job, "--format=%j|%T"});
+    if (q.out.find("|RUNNING") == std::string::npos && q.out.find("|COMPLETING") == std::string::npos) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
   EXPECT_EQ(q.out, id + "|COMPLETED\n") << q.err;
   const fsdyn::v1::Run on_a = a.get(id), on_b = b.get(id);
   EXPECT_EQ(on_a.state(), fsdyn::v1::Run::SUCCEEDED);
