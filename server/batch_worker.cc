@@ -78,7 +78,7 @@ struct Ending {
 // The run's state from how its solver ended (the local executor's rules, server/executor.cc).
 Ending ending_of(SolverOutcome outcome, const RunContext& ctx, StopReason reason, std::chrono::milliseconds wall) {
   Ending e;
-  if (const storage::Status ws = ctx.storage_status(); !ws.ok()) {
+  if (const storage::Status ws = ctx.status(); !ws.ok()) {
     const bool full = ws.code == storage::Status::Code::kResourceExhausted;
     outcome = SolverOutcome::failed(full ? "DISK_FULL" : "STORAGE_ERROR", "storing samples failed: " + ws.message,
                                     outcome.step, outcome.time);
