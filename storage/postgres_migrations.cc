@@ -113,10 +113,18 @@ CREATE TABLE sweep_points(
 CREATE INDEX runs_batch ON runs(create_time, id) WHERE state IN (1, 2, 3) AND batch_job <> '';
 )sql";
 
+// Version 4 (SQLite's 5): the hash of the request a request_id stands for, so that a reuse with another
+// payload is refused (docs/api.md "Retries"); runs_request_time serves the pruning of expired request ids.
+constexpr const char* kV4 = R"sql(
+ALTER TABLE runs ADD COLUMN request_hash text NOT NULL DEFAULT '';
+CREATE INDEX runs_request_time ON runs(create_time) WHERE request_id IS NOT NULL;
+)sql";
+
 constexpr PgMigration kMigrations[] = {
     {1, "runs, labels, request ids, channels, chunks", kV1},
     {2, "the queue: leases, writer generations, claim and lease indexes", kV2},
     {3, "batch jobs: runs.batch_job, runs.batch_marker, sweep_points", kV3},
+    {4, "runs.request_hash and the request-id retention index", kV4},
 };
 
 // Any constant shared by every fsdyn: pg_advisory_xact_lock(key) serializes migrating processes.

@@ -36,6 +36,7 @@ RunRecord read_pg_run(const PgResult& r, int i) {
   run.note = r.text(i, 24);
   run.batch_job = r.text(i, 25);
   run.batch_marker = r.text(i, 26);
+  run.request_hash = r.text(i, 27);
   return run;
 }
 

@@ -133,13 +133,13 @@ Status PgStore::insert_run(const RunRecord& run, std::optional<RunRecord>* exist
     } else {
       p.text(run.request_id);
     }
-    p.text(run.owner).i64(run.priority).i64(run.create_time).i64(run.max_wall_time_ms).text(run.note);
+    p.text(run.owner).i64(run.priority).i64(run.create_time).i64(run.max_wall_time_ms).text(run.note).text(run.request_hash);
     // ON CONFLICT DO NOTHING covers both keys: the id, and a request_id that another front-end inserted
     // between the look-up above and this statement (it waits for that insert's transaction to end).
     PgResult ins = c->exec(
         "INSERT INTO runs(id, kind, title, spec, request_id, owner, priority, state, create_time, max_wall_time_ms, "
-        "note) VALUES($1, $2, $3, $4, $5, $6, $7::integer, 1, CASE WHEN $8::bigint = 0 THEN fsdyn_now_us() ELSE "
-        "$8::bigint END, $9::bigint, $10) ON CONFLICT DO NOTHING RETURNING id",
+        "note, request_hash) VALUES($1, $2, $3, $4, $5, $6, $7::integer, 1, CASE WHEN $8::bigint = 0 THEN fsdyn_now_us() ELSE "
+        "$8::bigint END, $9::bigint, $10, $11) ON CONFLICT DO NOTHING RETURNING id",
         p);
     if (ins.rows() == 0) {
       if (auto found = by_request()) {
