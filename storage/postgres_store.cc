@@ -433,7 +433,10 @@ std::vector<Chunk> PgStore::read_chunks(const std::string& id, int64_t after_seq
   p.text(id).i64(after_seq).i64(max_samples);
   if (!channel_filter.empty()) {
     std::string list = "{";
-    for (size_t i = 0; i < channel_filter.size(); ++i) list += (i ? "," : "") + std::to_string(channel_filter[i]);
+    for (size_t i = 0; i < channel_filter.size(); ++i) {
+      if (i) list += ',';
+      list += std::to_string(channel_filter[i]);  // not "," + ...: g++ 12 warns (-Wrestrict) on that concatenation
+    }
     filter = " AND channel_index = ANY($4::integer[])";
     p.text(list + "}");
   }
