@@ -286,6 +286,20 @@ Status PgStore::delete_run(const std::string& id) {
   return Status::Ok();
 }
 
+StatusOr<int64_t> PgStore::prune_request_ids(Micros created_before) {
+  if (closed_) return closed_error();
+  try {
+    auto c = pool_.lease();
+    // As the SQLite store does (write_ops.cc): the runs stay, their request ids and hashes are forgotten.
+    PgResult r = c->exec("UPDATE runs SET request_id = NULL, request_hash = '' WHERE request_id IS NOT NULL AND "
+                         "create_time < $1::bigint",
+                         PgParams().i64(created_before));
+    return r.affected();
+  } catch (const PgError& e) {
+    return to_status(e, "prune_request_ids");
+  }
+}
+
 // --- queue ---
 
 std::optional<RunRecord> PgStore::claim_next_run(const std::vector<std::string>& skip_owners) {

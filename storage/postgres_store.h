@@ -39,6 +39,7 @@ class PgStore : public Store {
   StatusOr<RunRecord> get_run(const std::string& id) override;
   RunPage list_runs(const RunQuery& query) override;
   Status delete_run(const std::string& id) override;
+  StatusOr<int64_t> prune_request_ids(Micros created_before) override;
 
   std::optional<RunRecord> claim_next_run(const std::vector<std::string>& skip_owners) override;
   using Store::claim_next_run;

@@ -73,6 +73,31 @@ TEST_P(StoreRuns, RepeatedRequestIdReturnsTheFirstRun) {
   EXPECT_EQ(store->list_runs({}).total, 3);
 }
 
+// Request-id retention (store.h prune_request_ids): the request hash is stored with its id, and pruning
+// forgets ids of runs created before the cutoff (the runs stay), so the same id then makes a new run.
+TEST_P(StoreRuns, RequestHashIsKeptAndOldRequestIdsArePruned) {
+  auto store = open_store();
+  RunRecord old_run = make_run("old", 0, 1'700'000'000'000'000);
+  old_run.request_id = "req-old";
+  old_run.request_hash = "hash-1";
+  RunRecord new_run = make_run("new", 0, 1'700'000'100'000'000);
+  new_run.request_id = "req-new";
+  ASSERT_TRUE(store->insert_run(old_run, nullptr).ok());
+  ASSERT_TRUE(store->insert_run(new_run, nullptr).ok());
+  EXPECT_EQ(store->get_run("old")->request_hash, "hash-1");
+  auto pruned = store->prune_request_ids(1'700'000'050'000'000);
+  ASSERT_TRUE(pruned.ok()) << pruned.status().message;
+  EXPECT_EQ(*pruned, 1);
+  EXPECT_EQ(store->get_run("old")->request_id, "");
+  EXPECT_EQ(store->get_run("new")->request_id, "req-new");
+  std::optional<RunRecord> existing;
+  RunRecord again = make_run("again", 0, 0);
+  again.request_id = "req-old";
+  ASSERT_TRUE(store->insert_run(again, &existing).ok());
+  EXPECT_FALSE(existing);  // a new run, not the pruned one
+  EXPECT_TRUE(store->get_run("again"));
+}
+
 TEST_P(StoreRuns, BadInsertsNameTheField) {
   auto store = open_store();
   RunRecord r;
