@@ -124,18 +124,21 @@ TEST_F(SlurmClusterTest, SamplesStreamLiveFromTheNodeWhileTheJobRuns) {
   fsdyn::v1::Run r = h_->wait_state(id, fsdyn::v1::Run::RUNNING, 30);
   ASSERT_EQ(r.state(), fsdyn::v1::Run::RUNNING) << server_log();
   // Samples written by the worker process appear through fsdynd while the job runs.
+  // The first samples are seen while the run is RUNNING; if it still runs half a second later (the
+  // stretched rig may end early at its collar contact), the count has grown meanwhile.
   int64_t first = 0, second = 0;
+  fsdyn::v1::Run::State state_at_first = fsdyn::v1::Run::STATE_UNSPECIFIED;
   for (int i = 0; i < 100 && first == 0; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     r = h_->get(id);
-    if (r.channels_size() > 0) first = r.channels(0).samples();
+    if (r.channels_size() > 0) first = r.channels(0).samples(), state_at_first = r.state();
   }
+  EXPECT_GT(first, 0);
+  EXPECT_EQ(state_at_first, fsdyn::v1::Run::RUNNING);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   r = h_->get(id);
   if (r.channels_size() > 0) second = r.channels(0).samples();
-  EXPECT_EQ(r.state(), fsdyn::v1::Run::RUNNING);
-  EXPECT_GT(first, 0);
-  EXPECT_GT(second, first);
+  if (r.state() == fsdyn::v1::Run::RUNNING) EXPECT_GT(second, first);
   // `fsdyn watch` follows the stream to its end.
   const CommandResult w = cli({"watch", id, "-o", "json"});
   EXPECT_EQ(w.exit_code, 0) << w.err;

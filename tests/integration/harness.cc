@@ -88,7 +88,12 @@ fsdyn::v1::RunSpec Harness::long_spec(const fsdyn::v1::Example& example, double 
     *req.mutable_spec() = example.spec();
     const fsdyn::v1::Run done = wait_terminal(create(req).id());
     const auto secs = [](const google::protobuf::Timestamp& t) { return t.seconds() + 1e-9 * t.nanos(); };
-    nominal_wall_ = std::max(1e-3, secs(done.end_time()) - secs(done.start_time()));
+    // The solver's own time (summary wall_time) where the run reports it: start to end also counts a batch
+    // worker's start-up (about a second under Slurm), which would stretch a "long" run far too little.
+    double wall = secs(done.end_time()) - secs(done.start_time());
+    for (const auto& e : done.summary())
+      if (e.key() == "wall_time" && e.number() > 0) wall = std::min(wall, e.number());
+    nominal_wall_ = std::max(1e-3, wall);
   }
   return stretched(example.spec(), std::clamp(wall_seconds / nominal_wall_, 2.0, 1e5));
 }

@@ -182,9 +182,11 @@ TEST_F(HttpRoutesTest, ArtifactsListedDownloadedAndDrawnAsAVofSlice) {
   ASSERT_TRUE(file);
   ASSERT_EQ(file->status, 200);
   EXPECT_EQ(file->body, vti);
-  auto escape = get("/v1/runs/syn1/artifacts/..%2Fruns.db");  // decoded to a path no route matches
+  // A traversal name is refused naming the field (docs/api.md, issue 14), no longer a 404 "no route".
+  auto escape = get("/v1/runs/syn1/artifacts/..%2Fruns.db");
   ASSERT_TRUE(escape);
-  EXPECT_EQ(escape->status, 404) << escape->body;
+  EXPECT_EQ(escape->status, 400) << escape->body;
+  EXPECT_NE(escape->body.find("\"field\":\"name\""), std::string::npos) << escape->body;
   auto dots = get("/v1/runs/syn1/artifacts/..");
   ASSERT_TRUE(dots);
   EXPECT_NE(dots->status, 200) << dots->body;
