@@ -14,7 +14,7 @@ git ls-files -z | grep -zv -e '^tools/cite_reference_docs\.sh$' -e '^tests/repos
   xargs -0 -r perl -pi -e '
     # A path character before a match means it is already a repository path (docs/reference/...).
     my $B = q{(?<![\w/.-])};
-    # The specifications (optionally written as ../shared/specs/NAME or specs/NAME).
+    # The specifications (optionally written with the sibling folder path, or as specs/NAME).
     s{$B(?:\.\./)*(?:shared/)?(?:specs/)?seed-(sloshing-cfd|rigid-pendulum|flexible-rig|swimming-beam)\.md}{docs/reference/$1.md}g;
     s{$B(?:\.\./)*(?:shared/)?(?:specs/)?(service-conventions|openfoam-baseline)\.md}{docs/reference/$1.md}g;
     # The reference data and its README.

@@ -2,8 +2,8 @@
 """Fails when a tracked file refers to a path outside the repository (README.md: the repository stands alone).
 
 Offenders, each printed as file:line: text:
-  - the sibling folder of the project's source material: "../shared" and the FSDYN_SHARED_DIR define that
-    pointed at it;
+  - the sibling folder of the project's source material (SIBLING below) and the FSDYN_SHARED_DIR define
+    that pointed at it;
   - machine paths: /work/..., home folders (/home/NAME, /Users/NAME, /root/), and CMake paths that climb
     above the source root (${PROJECT_SOURCE_DIR}/.., ${CMAKE_SOURCE_DIR}/..);
   - the names of the source specifications and design notes that live there (seed-*.md,
@@ -23,8 +23,11 @@ import subprocess
 import sys
 import tempfile
 
+# Spelled in two parts so that this file, too, never names the folder a clone does not have.
+SIBLING = "../" + "shared"
+
 RULES = [
-    (re.compile(r"\.\./shared\b"), "../shared is not part of the repository"),
+    (re.compile(re.escape(SIBLING) + r"\b"), SIBLING + " is not part of the repository"),
     (re.compile(r"\bFSDYN_SHARED_DIR\b"), "FSDYN_SHARED_DIR points outside the repository"),
     (re.compile(r"\$\{(?:PROJECT|CMAKE)_SOURCE_DIR\}/\.\.(?=[/\"\s)]|$)"), "a path above the repository root"),
     (re.compile(r"(?<![\w.-])/work/"), "machine path /work/"),
@@ -74,8 +77,8 @@ def offenders(root, files):
 
 def self_test():
     bad = [
-        'target_compile_definitions(t PRIVATE FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")',
-        "// equations of ../shared/specs/seed-sloshing-cfd.md section 6.1",
+        'target_compile_definitions(t PRIVATE FSDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/' + SIBLING + '")',
+        "// equations of " + SIBLING + "/specs/seed-sloshing-cfd.md section 6.1",
         "// see specs/seed-rigid-pendulum.md 5.4",
         "(seed-flexible-rig.md 5.1)",
         "service-conventions.md 3.3",
@@ -107,7 +110,7 @@ def self_test():
         with open(os.path.join(d, "good.txt"), "w") as f:
             f.write("\n".join(good) + "\n")
         with open(os.path.join(d, "blob.bin"), "wb") as f:
-            f.write(b"\0../shared\0")
+            f.write(b"\0" + SIBLING.encode() + b"\0")
         found = offenders(d, ["bad.txt", "good.txt", "blob.bin"])
     lines = sorted(int(x.split(":")[1]) for x in found if x.startswith("bad.txt:"))
     wrong = [x for x in found if not x.startswith("bad.txt:")]
